@@ -47,6 +47,10 @@ pub struct ForceVectorConfig {
     pub limits: PositionLimits,
     /// The optional integral term.
     pub integral: IntegralAction,
+    /// The largest speed towards or away from the anchor the law asks for, m/s (`None`: no
+    /// limit). A winch can only pay out and reel in so fast; a vehicle that outruns it snaps
+    /// the tether taut.
+    pub radial_speed_limit: Option<f64>,
 }
 
 /// What the force-vector law measures.
@@ -58,6 +62,9 @@ pub struct ForceVectorFeedback {
     pub velocity: DVec3,
     /// The tether force on the vehicle the law compensates, inertial, N (zero in free flight).
     pub tether_force: DVec3,
+    /// Unit vector from the anchor towards the vehicle (zero in free flight): the direction
+    /// the radial speed limit applies along.
+    pub away_from_anchor: DVec3,
 }
 
 /// Which bound an allocated force hit in the vertical channel.
@@ -177,6 +184,9 @@ impl ForceVectorController {
             non_negative("integral.horizontal_gain", horizontal_gain)?;
             positive("integral.max_acceleration", max_acceleration)?;
         }
+        if let Some(limit) = config.radial_speed_limit {
+            positive("radial_speed_limit", limit)?;
+        }
         Ok(Self { config })
     }
 
@@ -198,6 +208,12 @@ impl ForceVectorController {
     }
 
     /// The acceleration the law asks for: PD on the error plus `-k_i * integral`, m/s^2.
+    ///
+    /// The PD part is written as a velocity loop, `a = k_d (v_d - v)` per axis with
+    /// `v_d = -(k_p / k_d) e`; with a radial speed limit the component of `v_d` along the
+    /// anchor direction is clamped to `[-limit, limit]` first, so the law never asks to move
+    /// towards or away from the anchor faster than the limit, and is the plain PD law
+    /// whenever the clamp is inactive.
     #[must_use]
     #[inline]
     pub fn desired_acceleration(
@@ -214,6 +230,24 @@ impl ForceVectorController {
             -g.k3 * error.y - g.k4 * v.y,
             -g.k1 * error.z - g.k2 * v.z,
         );
+        let damping = DVec3::new(g.k4, g.k4, g.k2);
+        let pd = match self.config.radial_speed_limit {
+            Some(limit) if feedback.away_from_anchor != DVec3::ZERO => {
+                let wanted = DVec3::new(
+                    -g.k3 / g.k4 * error.x,
+                    -g.k3 / g.k4 * error.y,
+                    -g.k1 / g.k2 * error.z,
+                );
+                let radial = wanted.dot(feedback.away_from_anchor);
+                let excess = radial - radial.clamp(-limit, limit);
+                if excess == 0.0 {
+                    pd
+                } else {
+                    damping * (wanted - feedback.away_from_anchor * excess - v)
+                }
+            }
+            _ => pd,
+        };
         pd - self.integral_gains() * integral
     }
 

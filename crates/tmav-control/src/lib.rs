@@ -49,6 +49,7 @@ mod attitude;
 mod error;
 mod force_vector;
 mod gains;
+mod hanging;
 mod position;
 mod saturation;
 mod tension;
@@ -61,6 +62,7 @@ pub use force_vector::{
     ForceVectorFeedback, IntegralAction, VerticalSaturation, allocate_force,
 };
 pub use gains::{SecondOrderDesign, design_second_order};
+pub use hanging::HangingTether;
 pub use position::{
     HeightLaw, NormalInHeightLaw, PositionController, PositionControllerConfig, PositionFeedback,
     PositionGains, PositionLimits, ThrustCommand, ThrustInHorizontalLaw,
@@ -69,5 +71,5 @@ pub use saturation::clamp_norm;
 pub use tension::TensionController;
 pub use winch_law::{
     FeedforwardTensionConfig, FeedforwardTensionController, FeedforwardTensionState, RadialAssist,
-    WinchCommand, WinchFeedback, WinchLimits,
+    TensionModel, WinchCommand, WinchFeedback, WinchLimits,
 };

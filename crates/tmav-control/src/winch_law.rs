@@ -33,6 +33,7 @@
 //! `d_ddot` the step-to-step difference of the measured `d_dot`.
 
 use crate::error::{ControlError, non_negative, positive};
+use crate::hanging::HangingTether;
 
 /// The limits and lag of the winch the law drives, as the law knows them.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -64,6 +65,25 @@ pub enum RadialAssist {
     },
 }
 
+/// How the law turns a tension error into reel speed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TensionModel {
+    /// A light, stiff tether: its tension follows its stretch at once, so the tension error is
+    /// fed back directly (`kp`, `ki`) and slack is taken up at `ks`.
+    Stiff,
+    /// A heavy, sagging tether: the law reels towards the deployed length `L_ref` at which the
+    /// static tether ([`HangingTether`]) would carry the target tension at the winch,
+    /// `v = d_dot + lead + length_gain (L_ref - L) + kp e + ki integral(e)`; the tension
+    /// feedback then only trims what the static model misses, and slack needs no take-up of
+    /// its own (a slack tether is longer than `L_ref`).
+    Hanging {
+        /// The law's model of the tether.
+        tether: HangingTether,
+        /// 1/s: the rate at which the deployed length closes on `L_ref`.
+        length_gain: f64,
+    },
+}
+
 /// Everything that configures a [`FeedforwardTensionController`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FeedforwardTensionConfig {
@@ -81,6 +101,8 @@ pub struct FeedforwardTensionConfig {
     pub min_length: f64,
     /// The tension target's dependence on the radial position.
     pub radial_assist: RadialAssist,
+    /// How the tension error becomes reel speed.
+    pub tension_model: TensionModel,
     /// The winch's limits.
     pub limits: WinchLimits,
 }
@@ -92,6 +114,8 @@ pub struct WinchFeedback {
     pub tension: f64,
     /// Distance from the anchor to the attachment point, m.
     pub distance: f64,
+    /// Height of the attachment point above the anchor, m.
+    pub rise: f64,
     /// Its rate, m/s (positive when moving away).
     pub distance_rate: f64,
     /// Deployed length (the winch's encoder), m.
@@ -153,6 +177,9 @@ impl FeedforwardTensionController {
             }
         }
         non_negative("time_constant", config.limits.time_constant)?;
+        if let TensionModel::Hanging { length_gain, .. } = config.tension_model {
+            positive("tension_model.length_gain", length_gain)?;
+        }
         if let RadialAssist::Spring { stiffness, damping, tension_min, tension_max } =
             config.radial_assist
         {
@@ -220,7 +247,7 @@ impl FeedforwardTensionController {
         let tension_target = self.tension_target(feedback);
         let error = feedback.tension - tension_target;
         let slack = feedback.tension < c.slack_threshold;
-        let slack_length = if slack {
+        let slack_length = if slack && c.tension_model == TensionModel::Stiff {
             (feedback.deployed_length - feedback.distance.max(c.min_length)).max(0.0)
         } else {
             0.0
@@ -231,8 +258,19 @@ impl FeedforwardTensionController {
             }
             _ => 0.0,
         };
+        let length_correction = match c.tension_model {
+            TensionModel::Stiff => 0.0,
+            TensionModel::Hanging { tether, length_gain } => {
+                let span = (feedback.distance * feedback.distance - feedback.rise * feedback.rise)
+                    .max(0.0)
+                    .sqrt();
+                let reference = tether.deployed_length(span, feedback.rise, tension_target);
+                length_gain * (reference - feedback.deployed_length)
+            }
+        };
         let mut reel_out = feedback.distance_rate
             + lead
+            + length_correction
             + c.proportional_gain * error
             + c.integral_gain * state.tension_error_integral
             - c.slack_gain * slack_length;

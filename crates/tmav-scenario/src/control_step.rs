@@ -76,17 +76,32 @@ pub fn control_step(
                 reading.force.try_normalize().unwrap_or(reading.span.toward_anchor)
             });
             let setpoint = scenario.tether.map_or(0.0, |setup| setup.tension_controller.setpoint());
-            let compensated = match law.tether_force {
-                TetherForceSource::None => 0.0,
-                TetherForceSource::Measured => measured_tension,
-                TetherForceSource::Setpoint { engage_tension } => {
+            let compensated = match (law.tether_force, &tether) {
+                (TetherForceSource::None, _) | (_, None) => 0.0,
+                (TetherForceSource::Measured, Some(_)) => measured_tension,
+                (
+                    TetherForceSource::Setpoint { engage_tension, weight_per_length },
+                    Some(reading),
+                ) => {
+                    // The hanging part weighs on the vehicle whatever the winch end reads (a
+                    // tether lying on the ground there reads nothing).
+                    let rise =
+                        scenario.tether.map_or(0.0, |setup| reading.attachment.z - setup.anchor.z);
                     setpoint * (measured_tension / engage_tension).clamp(0.0, 1.0)
+                        + weight_per_length * rise.max(0.0)
                 }
             };
+            // The radial direction; on the anchor itself, the way the vehicle is sent.
+            let away_from_anchor = tether.map_or(DVec3::ZERO, |reading| {
+                (-reading.span.toward_anchor)
+                    .try_normalize()
+                    .unwrap_or_else(|| (reference - body.position).normalize_or_zero())
+            });
             let feedback = ForceVectorFeedback {
                 position: body.position,
                 velocity: body.velocity,
                 tether_force: toward_anchor * compensated,
+                away_from_anchor,
             };
             let integral = sampled.position_integral;
             let command = law.controller.command(&feedback, reference, integral);
@@ -111,6 +126,7 @@ pub fn control_step(
                     let feedback = WinchFeedback {
                         tension: measured_tension,
                         distance: reading.span.distance,
+                        rise: reading.attachment.z - setup.anchor.z,
                         distance_rate: reading.span.distance_rate,
                         deployed_length: state.tether.length,
                         reference_distance: (reference - setup.anchor).length(),

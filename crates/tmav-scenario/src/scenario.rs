@@ -4,9 +4,10 @@ use glam::{DQuat, DVec3};
 use tmav_attitude::{EulerOrder, EulerZyx};
 use tmav_control::{
     AttitudeController, FeedforwardTensionConfig, FeedforwardTensionController, ForceVectorConfig,
-    ForceVectorController, HeightLaw, IntegralAction, NormalInHeightLaw, PositionController,
-    PositionControllerConfig, PositionGains, PositionLimits, RadialAssist, SecondOrderDesign,
-    TensionController, ThrustInHorizontalLaw, WinchLimits, design_second_order,
+    ForceVectorController, HangingTether, HeightLaw, IntegralAction, NormalInHeightLaw,
+    PositionController, PositionControllerConfig, PositionGains, PositionLimits, RadialAssist,
+    SecondOrderDesign, TensionController, TensionModel, ThrustInHorizontalLaw, WinchLimits,
+    design_second_order,
 };
 use tmav_integrate::Method;
 use tmav_multirotor::{GroundPlane, RigidBodyParams, RigidBodyState};
@@ -92,10 +93,14 @@ pub enum TetherForceSource {
     None,
     /// The measured tension.
     Measured,
-    /// The set point `T*`, scaled by `clamp(T_measured / engage_tension, 0, 1)`.
+    /// The set point `T*`, scaled by `clamp(T_measured / engage_tension, 0, 1)`, plus the
+    /// weight of the tether hanging below the vehicle, `weight_per_length * rise` (zero for
+    /// the plain set point).
     Setpoint {
         /// N.
         engage_tension: f64,
+        /// N/m.
+        weight_per_length: f64,
     },
 }
 
@@ -686,7 +691,11 @@ fn force_vector_law(
     gains: Option<PositionGains>,
 ) -> Option<Option<ForceVectorLaw>> {
     let pc = &spec.position_control;
-    let PositionLawSpec::ForceVector(ForceVectorLawSpec { tether_force, integral }) = &pc.law
+    let PositionLawSpec::ForceVector(ForceVectorLawSpec {
+        tether_force,
+        integral,
+        radial_speed_limit,
+    }) = &pc.law
     else {
         return None;
     };
@@ -701,7 +710,18 @@ fn force_vector_law(
         TetherForceSpec::Measured => TetherForceSource::Measured,
         TetherForceSpec::Setpoint(SetpointForceSpec { engage_tension }) => {
             c.positive("position_control.law.tether_force.engage_tension", *engage_tension);
-            TetherForceSource::Setpoint { engage_tension: *engage_tension }
+            TetherForceSource::Setpoint { engage_tension: *engage_tension, weight_per_length: 0.0 }
+        }
+        TetherForceSpec::HangingSetpoint(HangingSetpointForceSpec {
+            engage_tension,
+            weight_per_length,
+        }) => {
+            c.positive("position_control.law.tether_force.engage_tension", *engage_tension);
+            c.positive("position_control.law.tether_force.weight_per_length", *weight_per_length);
+            TetherForceSource::Setpoint {
+                engage_tension: *engage_tension,
+                weight_per_length: *weight_per_length,
+            }
         }
     };
     if tether_force != TetherForceSource::None && spec.tether == TetherSpec::None {
@@ -728,6 +748,19 @@ fn force_vector_law(
             }
         }
     };
+    let radial_speed_limit = match radial_speed_limit {
+        RadialSpeedLimitSpec::None => None,
+        RadialSpeedLimitSpec::Limited(RadialSpeedSpec { max_speed }) => {
+            c.positive("position_control.law.radial_speed_limit.max_speed", *max_speed);
+            Some(*max_speed)
+        }
+    };
+    if radial_speed_limit.is_some() && spec.tether == TetherSpec::None {
+        c.fail(
+            "position_control.law.radial_speed_limit",
+            "must be none without a tether: there is no anchor to be radial to",
+        );
+    }
     let controller = gains.and_then(|gains| {
         ForceVectorController::new(ForceVectorConfig {
             mass: spec.vehicle.mass,
@@ -738,6 +771,7 @@ fn force_vector_law(
                 thrust_max: pc.thrust_max,
                 tilt_max: pc.tilt_max_deg.to_radians(),
             },
+            radial_speed_limit,
             integral,
         })
         .ok()
@@ -774,6 +808,7 @@ pub(crate) fn winch_law(
         slack_threshold,
         min_length,
         radial_assist,
+        tension_model,
     }) = &spec.law
     else {
         return Some(WinchLaw::Proportional);
@@ -824,7 +859,27 @@ pub(crate) fn winch_law(
             }
         }
     };
-    let winch = winch?;
+    let tension_model = match tension_model {
+        TensionModelSpec::Stiff => Some(TensionModel::Stiff),
+        TensionModelSpec::Hanging(HangingTensionModelSpec {
+            weight_per_length,
+            axial_stiffness,
+            length_gain,
+        }) => {
+            let path = format!("{path}.tension_model");
+            let valid = c.positive(&format!("{path}.weight_per_length"), *weight_per_length)
+                & c.positive(&format!("{path}.axial_stiffness"), *axial_stiffness)
+                & c.positive(&format!("{path}.length_gain"), *length_gain);
+            valid.then_some(TensionModel::Hanging {
+                tether: HangingTether {
+                    weight_per_length: *weight_per_length,
+                    axial_stiffness: *axial_stiffness,
+                },
+                length_gain: *length_gain,
+            })
+        }
+    };
+    let (winch, tension_model) = (winch?, tension_model?);
     FeedforwardTensionController::new(FeedforwardTensionConfig {
         setpoint: spec.setpoint,
         proportional_gain: spec.gain,
@@ -833,6 +888,7 @@ pub(crate) fn winch_law(
         slack_threshold: *slack_threshold,
         min_length: *min_length,
         radial_assist,
+        tension_model,
         limits: WinchLimits {
             max_speed: winch.max_speed(),
             max_acceleration: winch.max_acceleration(),

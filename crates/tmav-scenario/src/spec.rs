@@ -373,6 +373,43 @@ pub struct ForceVectorLawSpec {
     pub tether_force: TetherForceSpec,
     /// The optional integral term.
     pub integral: IntegralSpec,
+    /// The largest speed towards or away from the anchor the law asks for.
+    pub radial_speed_limit: RadialSpeedLimitSpec,
+}
+
+/// The force-vector law's radial speed limit.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum RadialSpeedLimitSpec {
+    /// No limit: the plain PD law.
+    None,
+    /// The wanted velocity's radial part is clamped to `[-max_speed, max_speed]`.
+    Limited(RadialSpeedSpec),
+}
+
+/// A radial speed limit.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RadialSpeedSpec {
+    /// m/s, positive.
+    pub max_speed: f64,
+}
+
+impl Tagged for RadialSpeedLimitSpec {
+    const KINDS: &'static [&'static str] = &["none", "limited"];
+
+    fn from_body<'de, A: MapAccess<'de>>(kind: &str, body: Body<A>) -> Result<Self, A::Error> {
+        match kind {
+            "none" => body.unit().map(|()| Self::None),
+            _ => body.fields().map(Self::Limited),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for RadialSpeedLimitSpec {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        tagged::deserialize(deserializer)
+    }
 }
 
 impl Tagged for PositionLawSpec {
@@ -404,6 +441,19 @@ pub enum TetherForceSpec {
     /// The set point `T*` along the tether, faded in with the measured tension: the nominal
     /// pull is compensated, the deviations from it act.
     Setpoint(SetpointForceSpec),
+    /// As `setpoint`, plus the weight of the tether hanging below the vehicle: a heavy tether
+    /// whose winch end is held at `T*` pulls on the vehicle with `T* + w * rise`.
+    HangingSetpoint(HangingSetpointForceSpec),
+}
+
+/// Compensation of the set-point pull of a heavy tether at the vehicle.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HangingSetpointForceSpec {
+    /// Measured tension at which the full set point is compensated, N (positive).
+    pub engage_tension: f64,
+    /// The tether's weight per length as the law knows it, `mu g`, N/m (positive).
+    pub weight_per_length: f64,
 }
 
 /// Compensation of the set-point pull.
@@ -415,13 +465,14 @@ pub struct SetpointForceSpec {
 }
 
 impl Tagged for TetherForceSpec {
-    const KINDS: &'static [&'static str] = &["none", "measured", "setpoint"];
+    const KINDS: &'static [&'static str] = &["none", "measured", "setpoint", "hanging_setpoint"];
 
     fn from_body<'de, A: MapAccess<'de>>(kind: &str, body: Body<A>) -> Result<Self, A::Error> {
         match kind {
             "none" => body.unit().map(|()| Self::None),
             "measured" => body.unit().map(|()| Self::Measured),
-            _ => body.fields().map(Self::Setpoint),
+            "setpoint" => body.fields().map(Self::Setpoint),
+            _ => body.fields().map(Self::HangingSetpoint),
         }
     }
 }
@@ -855,6 +906,48 @@ pub struct FeedforwardWinchLawSpec {
     pub min_length: f64,
     /// The tension target's dependence on the radial position.
     pub radial_assist: RadialAssistSpec,
+    /// How the tension error becomes reel speed.
+    pub tension_model: TensionModelSpec,
+}
+
+/// How the feedforward winch law turns a tension error into reel speed.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum TensionModelSpec {
+    /// A light, stiff tether: tension feedback and slack take-up.
+    Stiff,
+    /// A heavy, sagging tether: reel towards the length at which the static catenary carries
+    /// the target tension at the winch.
+    Hanging(HangingTensionModelSpec),
+}
+
+/// The winch law's catenary model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HangingTensionModelSpec {
+    /// `mu g`, N/m (positive).
+    pub weight_per_length: f64,
+    /// `EA` at rest, N (positive).
+    pub axial_stiffness: f64,
+    /// The rate at which the deployed length closes on the model's, 1/s (positive).
+    pub length_gain: f64,
+}
+
+impl Tagged for TensionModelSpec {
+    const KINDS: &'static [&'static str] = &["stiff", "hanging"];
+
+    fn from_body<'de, A: MapAccess<'de>>(kind: &str, body: Body<A>) -> Result<Self, A::Error> {
+        match kind {
+            "stiff" => body.unit().map(|()| Self::Stiff),
+            _ => body.fields().map(Self::Hanging),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for TensionModelSpec {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        tagged::deserialize(deserializer)
+    }
 }
 
 impl Tagged for WinchLawSpec {

@@ -25,12 +25,13 @@ fn controller(integral: IntegralAction) -> ForceVectorController {
         gains: paper_gains(),
         limits: paper_limits(),
         integral,
+        radial_speed_limit: None,
     })
     .expect("valid configuration")
 }
 
 fn feedback(position: DVec3, velocity: DVec3, tether_force: DVec3) -> ForceVectorFeedback {
-    ForceVectorFeedback { position, velocity, tether_force }
+    ForceVectorFeedback { position, velocity, tether_force, away_from_anchor: DVec3::ZERO }
 }
 
 /// Unsaturated, `f n + F_t = m (a_PD + g e_z)`: the tether force is cancelled in all three
@@ -163,6 +164,7 @@ fn bad_integral_parameters_are_refused() {
             horizontal_gain: 1.0,
             max_acceleration: 1.0,
         },
+        radial_speed_limit: None,
     };
     let error = ForceVectorController::new(config).unwrap_err();
     assert!(error.to_string().contains("integral.height_gain"), "{error}");
@@ -209,7 +211,8 @@ fn assert_bounds(thrust: f64, normal: DVec3, limits: &PositionLimits) -> Result<
 
 proptest! {
     /// The saturation guarantees of the paper's law carry over: for any state, tether force,
-    /// integral and limits, `fmin <= f <= fmax`, `|n| = 1`, tilt `<= phi_max`.
+    /// integral, radial speed limit and limits, `fmin <= f <= fmax`, `|n| = 1`, tilt
+    /// `<= phi_max`.
     #[test]
     fn force_vector_law_keeps_thrust_and_tilt_bounds(
         limits in limits_strategy(),
@@ -219,15 +222,19 @@ proptest! {
         integral in vector(1e3),
         reference in vector(1e2),
         ki in (0.0f64..10.0, 0.0f64..10.0, 0.01f64..100.0),
+        radial_speed_limit in proptest::option::of(0.01f64..100.0),
+        away in vector(1.0),
     ) {
+        let away_from_anchor = away.normalize_or_zero();
         let law = ForceVectorController::new(ForceVectorConfig {
             mass: MASS,
             gravity: GRAVITY,
             gains: paper_gains(),
             limits,
             integral: IntegralAction::Conditional { height_gain: ki.0, horizontal_gain: ki.1, max_acceleration: ki.2 },
+            radial_speed_limit,
         }).expect("valid");
-        let fb = ForceVectorFeedback { position, velocity, tether_force: tether };
+        let fb = ForceVectorFeedback { position, velocity, tether_force: tether, away_from_anchor };
         let command = law.command(&fb, reference, integral);
         assert_bounds(command.thrust, command.normal, &limits)?;
         // The integral state after a step stays within its authority bound.

@@ -22,6 +22,7 @@ fn config(
         slack_threshold: 0.5,
         min_length: 1.0,
         radial_assist,
+        tension_model: TensionModel::Stiff,
         limits,
     }
 }
@@ -58,6 +59,7 @@ fn slack_is_taken_up_in_the_predicted_number_of_steps() {
         let feedback = WinchFeedback {
             tension: 0.0,
             distance,
+            rise: 0.0,
             distance_rate: 0.0,
             deployed_length: length,
             reference_distance: distance,
@@ -97,6 +99,7 @@ fn spring_tether_tension(
         let feedback = WinchFeedback {
             tension,
             distance,
+            rise: 0.0,
             distance_rate: speed + bias,
             deployed_length: length,
             reference_distance: 10.0,
@@ -146,6 +149,7 @@ fn integral_does_not_wind_up_against_the_speed_limit() {
         let feedback = WinchFeedback {
             tension,
             distance: 10.0,
+            rise: 0.0,
             distance_rate: 2.0,
             deployed_length: 9.99,
             reference_distance: 10.0,
@@ -169,6 +173,7 @@ fn law_never_reels_in_below_the_minimum_length() {
         let feedback = WinchFeedback {
             tension: 0.0,
             distance: 0.0,
+            rise: 0.0,
             distance_rate: 0.0,
             deployed_length: length,
             reference_distance: 10.0,
@@ -192,6 +197,7 @@ fn spring_assist_gives_its_designed_tension() {
         law.tension_target(&WinchFeedback {
             tension: 5.0,
             distance,
+            rise: 0.0,
             distance_rate,
             deployed_length: 10.0,
             reference_distance: 10.0,
@@ -234,7 +240,7 @@ proptest! {
             previous_reel_out_speed: previous_fraction * max_speed,
             previous_distance_rate: Some(previous_distance_rate),
         };
-        let feedback = WinchFeedback { tension, distance, distance_rate, deployed_length, reference_distance: 10.0 };
+        let feedback = WinchFeedback { tension, distance, rise: 0.0, distance_rate, deployed_length, reference_distance: 10.0 };
         let command = law.command(&feedback, &state, DT);
         let reel_out = -command.reel_in_speed;
         prop_assert!(reel_out.is_finite());

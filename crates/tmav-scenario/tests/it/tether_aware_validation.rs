@@ -68,6 +68,7 @@ fn spring_bounds_must_bracket_the_setpoint() {
             tension_min: 6.0,
             tension_max: 4.0,
         }),
+        tension_model: TensionModelSpec::Stiff,
     });
     let found = errors(spec);
     let path = "tether.tension_control.law.radial_assist";
@@ -92,6 +93,7 @@ fn negative_winch_law_gains_are_refused() {
         slack_threshold: 0.5,
         min_length: 1.0,
         radial_assist: RadialAssistSpec::None,
+        tension_model: TensionModelSpec::Stiff,
     });
     let found = errors(spec);
     assert!(found.iter().any(|e| e.path == "tether.tension_control.law.integral_gain"));
@@ -137,6 +139,7 @@ fn integral_needs_a_positive_authority() {
             horizontal_gain: -0.5,
             max_acceleration: 0.0,
         }),
+        radial_speed_limit: RadialSpeedLimitSpec::None,
     });
     let found = errors(spec);
     assert!(found.iter().any(|e| e.path == "position_control.law.integral.horizontal_gain"));

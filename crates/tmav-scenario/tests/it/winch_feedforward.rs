@@ -11,7 +11,7 @@
 
 use tmav_control::{
     FeedforwardTensionConfig, FeedforwardTensionController, FeedforwardTensionState, RadialAssist,
-    TensionController, WinchFeedback, WinchLimits,
+    TensionController, TensionModel, WinchFeedback, WinchLimits,
 };
 use tmav_integrate::{Method, System, step};
 use tmav_tether::{TetherMaterial, ViscoelasticCoefficients, Winch};
@@ -107,6 +107,7 @@ fn law(integral_gain: f64, limits: WinchLimits) -> FeedforwardTensionController 
         slack_threshold: 0.5,
         min_length: 1.0,
         radial_assist: RadialAssist::None,
+        tension_model: TensionModel::Stiff,
         limits,
     })
     .expect("valid")
@@ -123,6 +124,7 @@ fn feedforward_tension(law: &FeedforwardTensionController, case: &Case, seconds:
         let feedback = WinchFeedback {
             tension,
             distance,
+            rise: 0.0,
             distance_rate,
             deployed_length: length,
             reference_distance: distance,
