@@ -64,6 +64,45 @@ fn tether_aware_laws_make_the_tether_help() {
     }
 }
 
+/// The heavy-tether laws on the lumped-mass tether (docs/control.md §6) against free flight
+/// under the same position law: lower hover-window RMS error (all windows, and those after the
+/// disturbance starts); no slack once the vehicle has reached its first waypoint (the slack
+/// left is during the climb, at the nodes the lumped model creates as the winch pays out);
+/// and a peak tension at least five times below the paper laws' on the same tether. The peak
+/// is not yet under `3 T*` (issue 3 stays open for it), so that is not asserted.
+#[test]
+fn heavy_tether_laws_make_the_lumped_tether_help() {
+    let scenario = load("tethered-aware-lumped");
+    let output = run_with(&scenario, Recording::Samples).expect("fixture runs");
+    let t = &output.summary;
+    let f = summary(&load("free-aware"));
+    assert!(
+        t.rms_error_hover < f.rms_error_hover,
+        "{} vs {}",
+        t.rms_error_hover,
+        f.rms_error_hover
+    );
+    let (t_after, f_after) =
+        (t.rms_error_hover_after_disturbance, f.rms_error_hover_after_disturbance);
+    assert!(t_after.zip(f_after).is_some_and(|(t, f)| t < f), "{t_after:?} vs {f_after:?}");
+    let arrival = output
+        .samples
+        .iter()
+        .find(|s| (s.position - s.reference).length() < 0.5)
+        .expect("the vehicle reaches its first waypoint")
+        .time;
+    let late_slack: Vec<f64> =
+        output.samples.iter().filter(|s| s.time > arrival && s.slack).map(|s| s.time).collect();
+    assert!(late_slack.is_empty(), "slack after arriving at {arrival} s: {late_slack:?}");
+    let paper = summary(&load("paper-tethered-lumped"));
+    assert!(
+        5.0 * t.max_tension < paper.max_tension,
+        "peak {} N vs the paper laws' {} N",
+        t.max_tension,
+        paper.max_tension
+    );
+}
+
 /// Compensating the measured tether force vector while the winch holds a constant tension
 /// makes the tether invisible to the vehicle: its hover error equals free flight's under the
 /// same law to within 1 % (the compensation is exact up to the one-step hold of the measured
