@@ -262,3 +262,149 @@ proptest! {
         }
     }
 }
+
+/// The paper's law with a radial speed limit of `limit` m/s and the given integral action.
+fn limited(limit: f64, integral: IntegralAction) -> ForceVectorController {
+    ForceVectorController::new(ForceVectorConfig {
+        mass: MASS,
+        gravity: GRAVITY,
+        gains: paper_gains(),
+        limits: paper_limits(),
+        integral,
+        radial_speed_limit: Some(limit),
+    })
+    .expect("valid configuration")
+}
+
+fn radial(position: DVec3, velocity: DVec3, away_from_anchor: DVec3) -> ForceVectorFeedback {
+    ForceVectorFeedback { position, velocity, tether_force: DVec3::ZERO, away_from_anchor }
+}
+
+/// Near the reference the wanted velocity `-(k_p/k_d) e` is far below the limit along the
+/// anchor direction, so the limited law must be the plain PD law, bit for bit (the docs
+/// promise it "whenever the clamp is inactive"), with and without an integral term. The
+/// largest radial wanted speed here is 0.35 m/s against a 0.5 m/s limit, checked by hand.
+#[test]
+fn radial_limit_is_the_plain_law_while_the_clamp_is_inactive() {
+    let integral = IntegralAction::Conditional {
+        height_gain: 2.0,
+        horizontal_gain: 1.0,
+        max_acceleration: 3.0,
+    };
+    let reference = DVec3::new(4.24, 4.24, 8.0);
+    for action in [IntegralAction::None, integral] {
+        let free = controller(action);
+        let law = limited(0.5, action);
+        for (position, velocity, state) in [
+            (DVec3::new(4.3, 4.2, 7.95), DVec3::new(0.4, -0.3, 0.2), DVec3::new(0.1, -0.2, 0.05)),
+            (DVec3::new(4.24, 4.24, 8.0), DVec3::new(1.5, 1.5, -1.0), DVec3::ZERO),
+            (DVec3::new(4.0, 4.1, 7.9), DVec3::ZERO, DVec3::new(-0.3, 0.0, 0.2)),
+        ] {
+            let away = position.normalize();
+            let g = paper_gains();
+            let e = position - reference;
+            let wanted = DVec3::new(-g.k3 / g.k4 * e.x, -g.k3 / g.k4 * e.y, -g.k1 / g.k2 * e.z);
+            assert!(wanted.dot(away).abs() < 0.4, "case must leave the clamp inactive");
+            let fb = radial(position, velocity, away);
+            assert_eq!(
+                law.desired_acceleration(&fb, reference, state),
+                free.desired_acceleration(&fb, reference, state)
+            );
+            assert_eq!(law.command(&fb, reference, state), free.command(&fb, reference, state));
+        }
+    }
+}
+
+/// Far from the reference along the anchor direction, the velocity loop's set point is the
+/// limit: a vehicle already moving radially at exactly the limit (towards the anchor or away
+/// from it) gets zero desired acceleration, where the plain PD law would ask for tens of
+/// m/s^2; from rest it gets `k_d` times the limit along the anchor direction. By hand, with
+/// the paper's gains and a 0.5 m/s limit:
+/// - vertical tether (anchor below), 6 m above the reference: the wanted speed
+///   `-(6.29/3.91) 6 = -9.65 m/s` is clamped to -0.5; at `v = -0.5 e_z`, `a = 0`; the PD law
+///   asks `-6.29*6 + 3.91*0.5 = -35.785 m/s^2`; from rest `a = -3.91*0.5 = -1.955 m/s^2`;
+/// - horizontal anchor direction (0.6, 0.8, 0), 5 m out beyond the reference: at
+///   `v = -0.5 (0.6, 0.8, 0)`, `a = 0`; from rest `a = 2.61 * 0.5 * -(0.6, 0.8, 0) =
+///   (-0.783, -1.044, 0) m/s^2`; 5 m short of it, moving away at 0.5 m/s: `a = 0`.
+///
+/// Tolerance 1e-12 m/s^2: the clamp subtracts a ~10 m/s excess and adds back the velocity,
+/// a few ulps of 10 times `k_d`.
+#[test]
+fn radial_limit_holds_the_vehicle_at_the_limit_speed() {
+    let law = limited(0.5, IntegralAction::None);
+    let free = controller(IntegralAction::None);
+    let close = |a: DVec3, b: DVec3| (a - b).length() < 1e-12;
+
+    // Vertical: anchor at the origin, vehicle at 10 m, reference at 4 m.
+    let (position, reference, away) =
+        (DVec3::new(0.0, 0.0, 10.0), DVec3::new(0.0, 0.0, 4.0), DVec3::Z);
+    let at_limit = radial(position, DVec3::new(0.0, 0.0, -0.5), away);
+    let a = law.desired_acceleration(&at_limit, reference, DVec3::ZERO);
+    assert!(close(a, DVec3::ZERO), "{a}");
+    let pd = free.desired_acceleration(&at_limit, reference, DVec3::ZERO);
+    assert!(close(pd, DVec3::new(0.0, 0.0, -35.785)), "{pd}");
+    let at_rest = radial(position, DVec3::ZERO, away);
+    let a = law.desired_acceleration(&at_rest, reference, DVec3::ZERO);
+    assert!(close(a, DVec3::new(0.0, 0.0, -1.955)), "{a}");
+
+    // Horizontal: anchor at (0, 0, 5) (the direction is the law's input), vehicle at
+    // (6, 8, 5), reference (3, 4, 5): e = 5 (0.6, 0.8, 0).
+    let away = DVec3::new(0.6, 0.8, 0.0);
+    let (position, reference) = (DVec3::new(6.0, 8.0, 5.0), DVec3::new(3.0, 4.0, 5.0));
+    let inwards = radial(position, -0.5 * away, away);
+    let a = law.desired_acceleration(&inwards, reference, DVec3::ZERO);
+    assert!(close(a, DVec3::ZERO), "{a}");
+    let a = law.desired_acceleration(&radial(position, DVec3::ZERO, away), reference, DVec3::ZERO);
+    assert!(close(a, DVec3::new(-0.783, -1.044, 0.0)), "{a}");
+    // Swapped: 5 m short of the reference, moving outwards at the limit.
+    let outwards = radial(reference, 0.5 * away, away);
+    let a = law.desired_acceleration(&outwards, position, DVec3::ZERO);
+    assert!(close(a, DVec3::ZERO), "{a}");
+}
+
+/// The clamp acts on the wanted velocity's component along the anchor direction only.
+/// With a horizontal anchor direction (the horizontal damping `k4` is the same on x and y)
+/// the acceleration's components across it (the other horizontal axis and z) are exactly the
+/// plain PD law's, while the radial one is cut. For a tilted direction, where `k4 != k2`
+/// mixes axes, the set point itself is checked: recovered from the acceleration as
+/// `v_d = v + a / k_d` per axis, its radial part is the limit and its part across the
+/// direction is the unclamped `-(k_p/k_d) e`'s. Tolerance 1e-12 (a few ulps of the ~10 m/s
+/// and ~30 m/s^2 quantities involved).
+#[test]
+fn radial_limit_leaves_the_tangential_components_alone() {
+    let law = limited(0.5, IntegralAction::None);
+    let free = controller(IntegralAction::None);
+    let g = paper_gains();
+    let wanted = |e: DVec3| DVec3::new(-g.k3 / g.k4 * e.x, -g.k3 / g.k4 * e.y, -g.k1 / g.k2 * e.z);
+    let damping = DVec3::new(g.k4, g.k4, g.k2);
+
+    let away = DVec3::new(0.6, 0.8, 0.0);
+    let across = DVec3::new(-0.8, 0.6, 0.0);
+    let reference = DVec3::new(3.0, 4.0, 5.0);
+    let position = reference + 5.0 * away + 0.3 * across + 0.2 * DVec3::Z;
+    let velocity = DVec3::new(0.1, -0.2, 0.3);
+    let fb = radial(position, velocity, away);
+    let a = law.desired_acceleration(&fb, reference, DVec3::ZERO);
+    let pd = free.desired_acceleration(&fb, reference, DVec3::ZERO);
+    assert!(wanted(position - reference).dot(away) < -0.5, "the clamp is active");
+    assert!((a.dot(across) - pd.dot(across)).abs() < 1e-12, "{a} vs {pd}");
+    assert!((a.z - pd.z).abs() < 1e-12, "{a} vs {pd}");
+    assert!(a.dot(away) > pd.dot(away) + 1.0, "radial part cut: {a} vs {pd}");
+    assert!((a.dot(away) - g.k4 * (-0.5 - velocity.dot(away))).abs() < 1e-12);
+
+    let away = DVec3::new(0.6, 0.0, 0.8);
+    let across = [DVec3::Y, DVec3::new(-0.8, 0.0, 0.6)];
+    for (e, limit_sign) in [
+        (4.0 * away + 0.5 * across[0] - 0.7 * across[1], -1.0),
+        (-3.0 * away + 0.2 * across[0] + 0.4 * across[1], 1.0),
+    ] {
+        let position = DVec3::new(6.0, 0.0, 8.0);
+        let fb = radial(position, velocity, away);
+        let a = law.desired_acceleration(&fb, position - e, DVec3::ZERO);
+        let set_point = velocity + a / damping;
+        assert!((set_point.dot(away) - limit_sign * 0.5).abs() < 1e-12, "{set_point}");
+        for t in across {
+            assert!((set_point.dot(t) - wanted(e).dot(t)).abs() < 1e-12, "{set_point}");
+        }
+    }
+}
