@@ -251,3 +251,88 @@ proptest! {
         prop_assert!(next.tension_error_integral.is_finite());
     }
 }
+
+/// The paper's tether as the hanging model knows it: `mu g` = 0.08 * 9.796 N/m and the
+/// static `EA` of the 10 mm section, 11 224 N.
+fn hanging_model() -> HangingTether {
+    HangingTether::new(0.08 * 9.796, 11_224.0).expect("valid")
+}
+
+fn hanging_law(length_gain: f64) -> Result<FeedforwardTensionController, ControlError> {
+    let limits = WinchLimits { max_speed: 1.0, max_acceleration: 100.0, time_constant: 0.0 };
+    FeedforwardTensionController::new(FeedforwardTensionConfig {
+        tension_model: TensionModel::Hanging { tether: hanging_model(), length_gain },
+        ..config(0.0, limits, RadialAssist::None)
+    })
+}
+
+/// The attachment 10 m from the anchor and 8 m above it: a 6 m span (exact in floating
+/// point, `sqrt(100 - 64)`), at rest, at deployed length `length`, measuring `tension`.
+fn hanging_feedback(tension: f64, length: f64) -> WinchFeedback {
+    WinchFeedback {
+        tension,
+        distance: 10.0,
+        rise: 8.0,
+        distance_rate: 0.0,
+        deployed_length: length,
+        reference_distance: 10.0,
+    }
+}
+
+/// With the hanging model the law reels towards `L_ref`, the length at which the static
+/// catenary over the 6 m span and 8 m rise carries the 5 N target at the winch (computed
+/// here with the model itself, `deployed_length(6, 8, 5)`): at `L_ref`, on target and at rest
+/// the command is exactly zero (every term vanishes); `delta` = 0.05 m short of it the law
+/// pays out at `length_gain delta` = 0.1 m/s, and as much too long it reels in at 0.1 m/s
+/// (both within the 1 m/s, 100 m/s^2 winch, so unlimited). Tolerance 1e-12 m/s: the rounding
+/// of `L_ref - delta` (an ulp of 10 m) times the gain of 2/s.
+#[test]
+fn hanging_model_reels_towards_the_catenary_length() {
+    let law = hanging_law(2.0).expect("valid");
+    let reference = hanging_model().deployed_length(6.0, 8.0, 5.0);
+    let state = FeedforwardTensionState::default();
+    let command = law.command(&hanging_feedback(5.0, reference), &state, DT);
+    assert_eq!(command.reel_in_speed, 0.0);
+    assert!(!command.limited && !command.slack && command.tension_target == 5.0);
+    for delta in [0.05, -0.05] {
+        let command = law.command(&hanging_feedback(5.0, reference - delta), &state, DT);
+        assert!(!command.limited, "{command:?}");
+        assert!((-command.reel_in_speed - 2.0 * delta).abs() < 1e-12, "{delta}: {command:?}");
+    }
+}
+
+/// A slack tether is longer than `L_ref`, so the hanging model needs no slack take-up: at
+/// `L_ref` with 0.2 N measured (below the 0.5 N slack threshold) the law reels in at the
+/// tension feedback alone, `kp (T* - T)` = 0.01 * 4.8 = 0.048 m/s, where the stiff law adds
+/// `ks (L - d)` = 1.5 (L_ref - 10 m) for the apparent 0.17 m of slack (before the winch's
+/// acceleration limit, which cuts that larger command). Tolerance 1e-15 m/s
+/// (one product and a sum near 0.05).
+#[test]
+fn hanging_model_skips_the_slack_take_up() {
+    let law = hanging_law(2.0).expect("valid");
+    let reference = hanging_model().deployed_length(6.0, 8.0, 5.0);
+    let feedback = hanging_feedback(0.2, reference);
+    let state = FeedforwardTensionState::default();
+    let command = law.command(&feedback, &state, DT);
+    assert!(command.slack);
+    assert!((command.reel_in_speed - 0.048).abs() < 1e-15, "{command:?}");
+    let stiff = FeedforwardTensionController::new(config(
+        0.0,
+        WinchLimits { max_speed: 1.0, max_acceleration: 100.0, time_constant: 0.0 },
+        RadialAssist::None,
+    ))
+    .expect("valid");
+    let stiff = stiff.command(&feedback, &state, DT);
+    let take_up = 1.5 * (reference - 10.0);
+    assert!((-stiff.unlimited_reel_out_speed - (0.048 + take_up)).abs() < 1e-12, "{stiff:?}");
+}
+
+/// A hanging model with a non-positive or non-finite length gain is refused, naming
+/// `tension_model.length_gain`.
+#[test]
+fn hanging_model_needs_a_positive_length_gain() {
+    for gain in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let error = hanging_law(gain).expect_err("refused");
+        assert!(error.to_string().contains("tension_model.length_gain"), "{gain}: {error}");
+    }
+}
