@@ -6,6 +6,7 @@ mod determinism;
 mod disturbance_response;
 mod divergence;
 mod fixtures;
+mod hanging_model;
 mod height_step;
 mod hover_metric;
 mod linear_reference;
