@@ -170,3 +170,122 @@ fn unknown_fields_in_new_sections_are_refused() {
     assert!(error.path.starts_with("position_control.law"), "{error}");
     assert!(error.rule.contains("unknown field"), "{error}");
 }
+
+/// The fixture's force-vector law with the given tether force and radial speed limit.
+fn force_vector(
+    tether_force: TetherForceSpec,
+    radial_speed_limit: RadialSpeedLimitSpec,
+) -> PositionLawSpec {
+    PositionLawSpec::ForceVector(ForceVectorLawSpec {
+        tether_force,
+        integral: IntegralSpec::None,
+        radial_speed_limit,
+    })
+}
+
+/// The hanging-weight compensation needs a positive weight per length (zero would be the
+/// plain `setpoint` kind; negative, or not finite, is meaningless).
+#[test]
+fn hanging_setpoint_needs_a_positive_weight() {
+    for weight in [0.0, -0.784, f64::NAN] {
+        let mut spec = aware();
+        spec.position_control.law = force_vector(
+            TetherForceSpec::HangingSetpoint(HangingSetpointForceSpec {
+                engage_tension: 0.5,
+                weight_per_length: weight,
+            }),
+            RadialSpeedLimitSpec::None,
+        );
+        assert_refused(spec, "position_control.law.tether_force.weight_per_length", "positive");
+    }
+}
+
+/// A radial speed limit of zero (or less) would forbid any radial motion: refused.
+#[test]
+fn radial_speed_limit_must_be_positive() {
+    for max_speed in [0.0, -1.0] {
+        let mut spec = aware();
+        spec.position_control.law = force_vector(
+            TetherForceSpec::Measured,
+            RadialSpeedLimitSpec::Limited(RadialSpeedSpec { max_speed }),
+        );
+        assert_refused(spec, "position_control.law.radial_speed_limit.max_speed", "positive");
+    }
+}
+
+/// In free flight there is no anchor to be radial to: a radial speed limit is refused.
+#[test]
+fn radial_speed_limit_needs_a_tether() {
+    let mut spec = aware();
+    spec.tether = TetherSpec::None;
+    spec.position_control.law = force_vector(
+        TetherForceSpec::None,
+        RadialSpeedLimitSpec::Limited(RadialSpeedSpec { max_speed: 1.0 }),
+    );
+    assert_refused(spec, "position_control.law.radial_speed_limit", "without a tether");
+}
+
+/// The fixture's feedforward winch law, with its tension model replaced.
+fn with_tension_model(model: TensionModelSpec) -> ScenarioSpec {
+    let mut spec = aware();
+    match &mut tension_control(&mut spec).law {
+        WinchLawSpec::Feedforward(law) => law.tension_model = model,
+        other => panic!("the fixture's winch law is feedforward, got {other:?}"),
+    }
+    spec
+}
+
+/// Each parameter of the hanging tension model must be positive, and is named in full.
+#[test]
+fn hanging_tension_model_needs_positive_parameters() {
+    let good = HangingTensionModelSpec {
+        weight_per_length: 0.784,
+        axial_stiffness: 11_224.0,
+        length_gain: 2.0,
+    };
+    let path = "tether.tension_control.law.tension_model";
+    let spec = with_tension_model(TensionModelSpec::Hanging(HangingTensionModelSpec {
+        axial_stiffness: -11_224.0,
+        ..good.clone()
+    }));
+    assert_refused(spec, &format!("{path}.axial_stiffness"), "positive");
+    let spec = with_tension_model(TensionModelSpec::Hanging(HangingTensionModelSpec {
+        weight_per_length: 0.0,
+        ..good.clone()
+    }));
+    assert_refused(spec, &format!("{path}.weight_per_length"), "positive");
+    let spec = with_tension_model(TensionModelSpec::Hanging(HangingTensionModelSpec {
+        length_gain: -2.0,
+        ..good.clone()
+    }));
+    assert_refused(spec, &format!("{path}.length_gain"), "positive");
+    // The valid model is accepted, so the refusals above are the parameters'.
+    assert!(Scenario::from_spec(with_tension_model(TensionModelSpec::Hanging(good))).is_ok());
+}
+
+/// An unknown field inside `tension_model` is refused by the parser, with its path. The text
+/// is the fixture's spec written back out with a hanging model carrying an extra field (so
+/// the test does not depend on the fixture's formatting).
+#[test]
+fn unknown_field_in_tension_model_is_refused() {
+    let spec = with_tension_model(TensionModelSpec::Hanging(HangingTensionModelSpec {
+        weight_per_length: 0.784,
+        axial_stiffness: 11_224.0,
+        length_gain: 2.0,
+    }));
+    let mut value = serde_json::to_value(&spec).expect("serialisable");
+    let model = &mut value["tether"]["tension_control"]["law"]["tension_model"];
+    assert_eq!(model["kind"], "hanging", "{model}");
+    model["stiffness"] = serde_json::json!(11_224.0);
+    let text = serde_json::to_string(&value).expect("text");
+    // Without the extra field the same text parses: the refusal is the field's.
+    let mut clean = value.clone();
+    clean["tether"]["tension_control"]["law"]["tension_model"]
+        .as_object_mut()
+        .expect("object")
+        .remove("stiffness");
+    parse_spec(&serde_json::to_string(&clean).expect("text")).expect("round trip parses");
+    let error = parse_spec(&text).expect_err("unknown field");
+    assert!(error.path.starts_with("tether.tension_control.law.tension_model"), "{error}");
+    assert!(error.rule.contains("unknown field"), "{error}");
+}
