@@ -99,3 +99,34 @@ fn winch_drive_follows_the_lag_and_the_limits() {
     assert_eq!(winch::drive(&drive, 5.001, 1.0, 1.0, 0.1), (5.0, 0.0));
     assert_eq!(winch::drive(&drive, 11.999, -1.0, -1.0, 0.1), (12.0, 0.0));
 }
+
+/// A tether paid out (or reeled in) as fast as it moves: every node, and the material at the
+/// winch, moves at the reel speed along the tether. The node management must keep that flow:
+/// a split's new node and a merge's node 2 move with their neighbours (the analytic field is
+/// uniform, so any interpolation of it is exact; 1e-12 m/s is rounding), and the momentum with
+/// the anchor's share moving at the material velocity is conserved to rounding.
+#[test]
+fn node_management_keeps_a_uniform_pay_out_flow() {
+    let params = params();
+    let direction = DVec3::new(0.6, 0.0, 0.8);
+    for (bottom, change, reel_in_speed, segments_after) in
+        [(1.55, 0.1, -1.3, 11), (0.45, -0.1, 1.3, 9)]
+    {
+        let mut state = state_with_bottom(&params, bottom);
+        let flow = direction * -reel_in_speed;
+        for v in &mut state.velocities[1..] {
+            *v = flow;
+        }
+        state.deployed_length += change;
+        state.reel_in_speed = reel_in_speed;
+        let material_momentum =
+            |s: &LumpedState| s.momentum(&params) + s.node_mass(&params, 0) * flow;
+        let before = material_momentum(&state);
+        manage_nodes(&params, &mut state);
+        assert_eq!(state.segment_count(), segments_after);
+        for (i, v) in state.velocities.iter().enumerate().skip(1) {
+            assert!((*v - flow).length() < 1e-12, "node {i} moves at {v} instead of {flow}");
+        }
+        assert!((material_momentum(&state) - before).length() < 1e-12);
+    }
+}

@@ -4,6 +4,16 @@
 //! `[0.4 l0, 1.6 l0]` the bottom segment is split (a node appears at the winch) or merged with
 //! the one above (the node above the bottom segment disappears). The margins leave 0.2 l0 of
 //! hysteresis, so a winch that reverses does not add and remove the same node over and over.
+//!
+//! The anchor node is held at the winch, but the tether's material there is not at rest: it
+//! leaves the drum (or goes onto it) at the reel speed, along the bottom segment. A node made or
+//! removed at the winch takes that material velocity into account: a split interpolates the new
+//! node's velocity between it and node 1's, so a tether paid out as fast as the vehicle climbs
+//! (every node moving at the reel speed) gets a new node moving with its neighbours rather than
+//! one left behind at a fraction of their speed, which the next step would jerk to speed (a
+//! 10-20 N snap that slackened the bottom segment at every split).
+
+use glam::DVec3;
 
 use super::state::Contact;
 use super::{LumpedParams, LumpedState, WinchDrive};
@@ -59,18 +69,27 @@ pub(crate) fn manage_nodes(params: &LumpedParams, state: &mut LumpedState) {
     }
 }
 
+/// The velocity of the tether's material at the winch: the reel-out speed along the bottom
+/// segment (zero when the winch is at rest).
+fn material_velocity_at_winch(state: &LumpedState) -> DVec3 {
+    let bottom = state.positions[1] - state.positions[0];
+    bottom.normalize_or_zero() * -state.reel_in_speed
+}
+
 /// Splits the bottom segment (length `l1`) into a new bottom segment `l1 - l0` and a nominal
-/// one above it, with a new node on the straight line at the matching fraction. Velocity and
-/// acceleration are interpolated linearly from the anchor (at rest), which conserves momentum
-/// exactly: the new node takes mass from the anchor's share and from node 1's. Both parts keep
-/// the strain and inner strain, hence the tension, of the segment they came from.
+/// one above it, with a new node on the straight line at the matching fraction. Velocity is
+/// interpolated linearly from the material velocity at the winch to node 1's, acceleration from
+/// zero at the anchor; the new node takes mass from the anchor's share and from node 1's, so the
+/// momentum, with the anchor's share moving at the material velocity, is conserved exactly.
+/// Both parts keep the strain and inner strain, hence the tension, of the segment they came from.
 fn split_bottom(params: &LumpedParams, state: &mut LumpedState) {
     let l0 = params.segment_length();
     let bottom = state.bottom_length(params);
     let fraction = (bottom - l0) / bottom;
     let anchor = state.positions[0];
     let position = anchor + (state.positions[1] - anchor) * fraction;
-    let velocity = state.velocities[1] * fraction;
+    let material = material_velocity_at_winch(state);
+    let velocity = material + (state.velocities[1] - material) * fraction;
     let acceleration = state.accelerations[1] * fraction;
     let contact = if position.z <= 0.0 { Contact::Ground } else { Contact::Free };
     state.positions.insert(1, position);
@@ -83,8 +102,10 @@ fn split_bottom(params: &LumpedParams, state: &mut LumpedState) {
 }
 
 /// Merges the bottom segment (length `l1`) with the one above (`l0`), removing node 1. Node 2
-/// takes node 1's momentum, so the total is conserved (for a velocity field linear along the
-/// segment this leaves node 2's velocity unchanged). The merged segment gets the tension that
+/// takes node 1's momentum less that of the half segment the anchor's share gains, which moves
+/// at the material velocity at the winch: so the total, with the anchor's share moving at that
+/// velocity, is conserved, and a velocity field linear along the segment (uniform at the reel
+/// speed in a steady reel-in) leaves node 2's velocity unchanged. The merged segment gets the tension that
 /// the two segments' tensions interpolate to at its midpoint, `T1 + l0/(l1 + l0) (T2 - T1)`,
 /// by setting its inner strain: so the winch's tension, extrapolated to the anchor, does not jump.
 /// If the kink at node 1 was sharp, the inner element then relaxes over its time constant.
@@ -113,8 +134,10 @@ fn merge_bottom(params: &LumpedParams, state: &mut LumpedState) {
     // When node 2 is the attachment point its motion is prescribed: node 1's momentum then
     // passes to the vehicle and the given velocity stays.
     if state.segment_count() > 2 {
-        state.velocities[2] =
-            (mass_2 * state.velocities[2] + mass_1 * state.velocities[1]) / mass_2_after;
+        let material = material_velocity_at_winch(state);
+        state.velocities[2] = (mass_2 * state.velocities[2] + mass_1 * state.velocities[1]
+            - 0.5 * mu * l0 * material)
+            / mass_2_after;
         state.accelerations[2] =
             (mass_2 * state.accelerations[2] + mass_1 * state.accelerations[1]) / mass_2_after;
     }
