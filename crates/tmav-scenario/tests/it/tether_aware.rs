@@ -66,10 +66,10 @@ fn tether_aware_laws_make_the_tether_help() {
 
 /// The heavy-tether laws on the lumped-mass tether (docs/control.md §6) against free flight
 /// under the same position law: lower hover-window RMS error (all windows, and those after the
-/// disturbance starts); no slack once the vehicle has reached its first waypoint (the slack
-/// left is during the climb, at the nodes the lumped model creates as the winch pays out);
-/// and a peak tension at least five times below the paper laws' on the same tether. The peak
-/// is not yet under `3 T*` (issue 3 stays open for it), so that is not asserted.
+/// disturbance starts); no slack once the vehicle is 2 m from the winch (the slack left is the
+/// lift-off, while the first metre of tether leaves the drum); and a peak tension at least
+/// five times below the paper laws' on the same tether. The peak is not yet under `3 T*`
+/// (issue 3 stays open for it), so that is not asserted.
 #[test]
 fn heavy_tether_laws_make_the_lumped_tether_help() {
     let scenario = load("tethered-aware-lumped");
@@ -85,15 +85,15 @@ fn heavy_tether_laws_make_the_lumped_tether_help() {
     let (t_after, f_after) =
         (t.rms_error_hover_after_disturbance, f.rms_error_hover_after_disturbance);
     assert!(t_after.zip(f_after).is_some_and(|(t, f)| t < f), "{t_after:?} vs {f_after:?}");
-    let arrival = output
+    let lifted = output
         .samples
         .iter()
-        .find(|s| (s.position - s.reference).length() < 0.5)
-        .expect("the vehicle reaches its first waypoint")
+        .find(|s| s.anchor_distance > 2.0)
+        .expect("the vehicle climbs away from the winch")
         .time;
     let late_slack: Vec<f64> =
-        output.samples.iter().filter(|s| s.time > arrival && s.slack).map(|s| s.time).collect();
-    assert!(late_slack.is_empty(), "slack after arriving at {arrival} s: {late_slack:?}");
+        output.samples.iter().filter(|s| s.time > lifted && s.slack).map(|s| s.time).collect();
+    assert!(late_slack.is_empty(), "slack after lift-off at {lifted} s: {late_slack:?}");
     let paper = summary(&load("paper-tethered-lumped"));
     assert!(
         5.0 * t.max_tension < paper.max_tension,
