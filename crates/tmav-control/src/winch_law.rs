@@ -73,14 +73,21 @@ pub enum TensionModel {
     Stiff,
     /// A heavy, sagging tether: the law reels towards the deployed length `L_ref` at which the
     /// static tether ([`HangingTether`]) would carry the target tension at the winch,
-    /// `v = d_dot + lead + length_gain (L_ref - L) + kp e + ki integral(e)`; the tension
-    /// feedback then only trims what the static model misses, and slack needs no take-up of
-    /// its own (a slack tether is longer than `L_ref`).
+    /// `v = d_dot + lead + length_gain (L_ref - L) + kp' e + ki integral(e)`, and slack needs
+    /// no take-up of its own (a slack tether is longer than `L_ref`). The tension feedback
+    /// catches what the static model misses (a tether swinging after a fast transit); its gain
+    /// is scheduled on the model's compliance `C = -dL_ref/dT` so the tension loop's rate
+    /// `kp' / C` never exceeds `tension_bandwidth`: `kp' = min(kp, tension_bandwidth C)`. A
+    /// sagging tether is soft (C ~ 0.05 m/N) and gets the full `kp`; a short straight one is
+    /// as stiff as its elasticity (C = L/EA ~ 1e-4 m/N), where the full `kp` would make the
+    /// sampled loop unstable.
     Hanging {
         /// The law's model of the tether.
         tether: HangingTether,
         /// 1/s: the rate at which the deployed length closes on `L_ref`.
         length_gain: f64,
+        /// 1/s: the fastest the tension feedback may close the tension loop.
+        tension_bandwidth: f64,
     },
 }
 
@@ -177,8 +184,9 @@ impl FeedforwardTensionController {
             }
         }
         non_negative("time_constant", config.limits.time_constant)?;
-        if let TensionModel::Hanging { length_gain, .. } = config.tension_model {
+        if let TensionModel::Hanging { length_gain, tension_bandwidth, .. } = config.tension_model {
             positive("tension_model.length_gain", length_gain)?;
+            positive("tension_model.tension_bandwidth", tension_bandwidth)?;
         }
         if let RadialAssist::Spring { stiffness, damping, tension_min, tension_max } =
             config.radial_assist
@@ -258,20 +266,30 @@ impl FeedforwardTensionController {
             }
             _ => 0.0,
         };
-        let length_correction = match c.tension_model {
-            TensionModel::Stiff => 0.0,
-            TensionModel::Hanging { tether, length_gain } => {
+        let (length_correction, proportional_gain) = match c.tension_model {
+            TensionModel::Stiff => (0.0, c.proportional_gain),
+            TensionModel::Hanging { tether, length_gain, tension_bandwidth } => {
                 let span = (feedback.distance * feedback.distance - feedback.rise * feedback.rise)
                     .max(0.0)
                     .sqrt();
-                let reference = tether.deployed_length(span, feedback.rise, tension_target);
-                length_gain * (reference - feedback.deployed_length)
+                let length = |tension: f64| tether.deployed_length(span, feedback.rise, tension);
+                let reference = length(tension_target);
+                // A central difference 1 % either side of the target (the model is smooth
+                // there; the grounded and free shapes join with a continuous slope).
+                let step = 0.01 * tension_target.max(1.0);
+                let compliance = (length(tension_target - step).max(0.0)
+                    - length(tension_target + step))
+                    / (2.0 * step);
+                (
+                    length_gain * (reference - feedback.deployed_length),
+                    c.proportional_gain.min(tension_bandwidth * compliance.max(0.0)),
+                )
             }
         };
         let mut reel_out = feedback.distance_rate
             + lead
             + length_correction
-            + c.proportional_gain * error
+            + proportional_gain * error
             + c.integral_gain * state.tension_error_integral
             - c.slack_gain * slack_length;
         if feedback.deployed_length <= c.min_length {

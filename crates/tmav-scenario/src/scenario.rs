@@ -865,17 +865,20 @@ pub(crate) fn winch_law(
             weight_per_length,
             axial_stiffness,
             length_gain,
+            tension_bandwidth,
         }) => {
             let path = format!("{path}.tension_model");
             let valid = c.positive(&format!("{path}.weight_per_length"), *weight_per_length)
                 & c.positive(&format!("{path}.axial_stiffness"), *axial_stiffness)
-                & c.positive(&format!("{path}.length_gain"), *length_gain);
+                & c.positive(&format!("{path}.length_gain"), *length_gain)
+                & c.positive(&format!("{path}.tension_bandwidth"), *tension_bandwidth);
             valid.then_some(TensionModel::Hanging {
                 tether: HangingTether {
                     weight_per_length: *weight_per_length,
                     axial_stiffness: *axial_stiffness,
                 },
                 length_gain: *length_gain,
+                tension_bandwidth: *tension_bandwidth,
             })
         }
     };

@@ -931,6 +931,9 @@ pub struct HangingTensionModelSpec {
     pub axial_stiffness: f64,
     /// The rate at which the deployed length closes on the model's, 1/s (positive).
     pub length_gain: f64,
+    /// The fastest the tension feedback may close the tension loop, 1/s (positive): its gain
+    /// is `min(gain, tension_bandwidth * compliance)`.
+    pub tension_bandwidth: f64,
 }
 
 impl Tagged for TensionModelSpec {

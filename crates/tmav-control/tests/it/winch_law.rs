@@ -258,10 +258,23 @@ fn hanging_model() -> HangingTether {
     HangingTether::new(0.08 * 9.796, 11_224.0).expect("valid")
 }
 
+/// A hanging-model law whose tension feedback is never cut by the bandwidth (1e6/s): at the
+/// 6 m span the compliance is ~0.05 m/N, so `kp` = 0.01 m/(s N) stays in force.
 fn hanging_law(length_gain: f64) -> Result<FeedforwardTensionController, ControlError> {
+    hanging_law_with_bandwidth(length_gain, 1e6)
+}
+
+fn hanging_law_with_bandwidth(
+    length_gain: f64,
+    tension_bandwidth: f64,
+) -> Result<FeedforwardTensionController, ControlError> {
     let limits = WinchLimits { max_speed: 1.0, max_acceleration: 100.0, time_constant: 0.0 };
     FeedforwardTensionController::new(FeedforwardTensionConfig {
-        tension_model: TensionModel::Hanging { tether: hanging_model(), length_gain },
+        tension_model: TensionModel::Hanging {
+            tether: hanging_model(),
+            length_gain,
+            tension_bandwidth,
+        },
         ..config(0.0, limits, RadialAssist::None)
     })
 }
@@ -334,5 +347,48 @@ fn hanging_model_needs_a_positive_length_gain() {
     for gain in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let error = hanging_law(gain).expect_err("refused");
         assert!(error.to_string().contains("tension_model.length_gain"), "{gain}: {error}");
+    }
+}
+
+/// The tension feedback's gain is scheduled on the model's compliance: on a short vertical
+/// tether (1 m straight up, where the model's compliance is its elasticity's, `L / EA` at the
+/// mean tension) a 1 N error with a 50/s bandwidth pays out at `50 C` m/s, far below the
+/// 0.01 m/s the full `kp` would give; on the sagging 10-m tether the full `kp` applies. The
+/// expected compliance is the closed form of the vertical case, `d/dT [b / (1 + (T + w b/2)/EA)]`,
+/// evaluated independently; tolerance 1e-9 m/s covers the central difference's truncation
+/// (its second-order error on this smooth function is ~1e-16 relative).
+#[test]
+fn hanging_model_schedules_the_tension_gain_on_the_compliance() {
+    let law = hanging_law_with_bandwidth(2.0, 50.0).expect("valid");
+    let tether = hanging_model();
+    let (rise, target) = (1.0, 5.0);
+    let vertical = |tension: f64| {
+        rise / (1.0 + (tension + 0.5 * tether.weight_per_length * rise) / tether.axial_stiffness)
+    };
+    let reference = vertical(target);
+    let feedback = WinchFeedback {
+        tension: target + 1.0,
+        distance: rise,
+        rise,
+        distance_rate: 0.0,
+        deployed_length: reference,
+        reference_distance: rise,
+    };
+    let command = law.command(&feedback, &FeedforwardTensionState::default(), DT);
+    let compliance = (vertical(target - 0.05) - vertical(target + 0.05)) / 0.1;
+    assert!(compliance > 0.0 && 50.0 * compliance < 0.01);
+    assert!((-command.reel_in_speed - 50.0 * compliance).abs() < 1e-9, "{command:?}");
+    // Sagging: 50/s times ~0.05 m/N is far above kp, which then applies in full.
+    let sagging = hanging_feedback(6.0, tether.deployed_length(6.0, 8.0, 5.0));
+    let command = law.command(&sagging, &FeedforwardTensionState::default(), DT);
+    assert!((-command.reel_in_speed - 0.01).abs() < 1e-12, "{command:?}");
+}
+
+/// A non-positive tension bandwidth is refused, naming `tension_model.tension_bandwidth`.
+#[test]
+fn hanging_model_needs_a_positive_tension_bandwidth() {
+    for bandwidth in [0.0, -1.0, f64::NAN] {
+        let error = hanging_law_with_bandwidth(2.0, bandwidth).expect_err("refused");
+        assert!(error.to_string().contains("tension_model.tension_bandwidth"), "{error}");
     }
 }

@@ -66,8 +66,9 @@ fn tether_aware_laws_make_the_tether_help() {
 
 /// The heavy-tether laws on the lumped-mass tether (docs/control.md §6) against free flight
 /// under the same position law: lower hover-window RMS error (all windows, and those after the
-/// disturbance starts); no slack once the vehicle is 2 m from the winch (the slack left is the
-/// lift-off, while the first metre of tether leaves the drum); and a peak tension at least
+/// disturbance starts); no slack once the vehicle is 2.5 m from the winch (the slack left is
+/// the lift-off, while the tether has fewer than five segments out and single nodes being
+/// picked up dominate its dynamics); and a peak tension at least
 /// five times below the paper laws' on the same tether. The peak is not yet under `3 T*`
 /// (issue 3 stays open for it), so that is not asserted.
 #[test]
@@ -88,7 +89,7 @@ fn heavy_tether_laws_make_the_lumped_tether_help() {
     let lifted = output
         .samples
         .iter()
-        .find(|s| s.anchor_distance > 2.0)
+        .find(|s| s.anchor_distance > 2.5)
         .expect("the vehicle climbs away from the winch")
         .time;
     let late_slack: Vec<f64> =

@@ -242,6 +242,7 @@ fn hanging_tension_model_needs_positive_parameters() {
         weight_per_length: 0.784,
         axial_stiffness: 11_224.0,
         length_gain: 2.0,
+        tension_bandwidth: 50.0,
     };
     let path = "tether.tension_control.law.tension_model";
     let spec = with_tension_model(TensionModelSpec::Hanging(HangingTensionModelSpec {
@@ -259,6 +260,11 @@ fn hanging_tension_model_needs_positive_parameters() {
         ..good.clone()
     }));
     assert_refused(spec, &format!("{path}.length_gain"), "positive");
+    let spec = with_tension_model(TensionModelSpec::Hanging(HangingTensionModelSpec {
+        tension_bandwidth: 0.0,
+        ..good.clone()
+    }));
+    assert_refused(spec, &format!("{path}.tension_bandwidth"), "positive");
     // The valid model is accepted, so the refusals above are the parameters'.
     assert!(Scenario::from_spec(with_tension_model(TensionModelSpec::Hanging(good))).is_ok());
 }
@@ -272,6 +278,7 @@ fn unknown_field_in_tension_model_is_refused() {
         weight_per_length: 0.784,
         axial_stiffness: 11_224.0,
         length_gain: 2.0,
+        tension_bandwidth: 50.0,
     }));
     let mut value = serde_json::to_value(&spec).expect("serialisable");
     let model = &mut value["tether"]["tension_control"]["law"]["tension_model"];
