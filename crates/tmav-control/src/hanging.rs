@@ -69,9 +69,12 @@ impl HangingTether {
 
     /// The unstretched deployed length, m, at which the static tether from the anchor to a
     /// point `span` metres away horizontally and `rise` metres above carries
-    /// `winch_tension` (N, positive) at the winch. Found by bisection on the horizontal
-    /// tension (the winch-end tension grows with it), to 1e-12 relative; the elastic stretch
-    /// is taken at the mean of the two end tensions.
+    /// `winch_tension` (N, positive) at the winch. The horizontal tension `H` is the root of
+    /// `T_winch(H) = winch_tension` in `(0, winch_tension]` (`T_winch >= H`, and it grows with
+    /// `H`): `H = winch_tension` when that shape already lies on the ground (`T_winch = H`
+    /// there), otherwise the Illinois variant of regula falsi on the bracket, to 1e-12
+    /// relative (up to seven evaluations where bisection takes forty). The elastic stretch is
+    /// taken at the mean of the two end tensions.
     #[must_use]
     pub fn deployed_length(&self, span: f64, rise: f64, winch_tension: f64) -> f64 {
         let winch_tension = winch_tension.max(f64::MIN_POSITIVE);
@@ -81,25 +84,46 @@ impl HangingTether {
             // Vertical: straight, whatever the tension.
             return rise.abs() / stretch;
         }
-        let (mut low, mut high) = (0.0, winch_tension);
-        // The winch-end tension is at least H: the root lies in (0, T_winch].
-        for _ in 0..200 {
-            let mid = 0.5 * (low + high);
-            if mid <= low || mid >= high {
+        let (length_at_high, tension_at_high) = self.shape(span, rise, winch_tension);
+        let excess_at_high = tension_at_high - winch_tension;
+        if excess_at_high <= 0.0 {
+            return length_at_high / stretch;
+        }
+        // g(H) = T_winch(H) - T: g(0+) = -T (a slack-enough tether lies on the ground), g(T) > 0.
+        let (mut low, mut g_low) = (0.0, -winch_tension);
+        let (mut high, mut g_high) = (winch_tension, excess_at_high);
+        let mut side = 0i8;
+        let mut root = 0.5 * (low + high);
+        for _ in 0..100 {
+            root = (low * g_high - high * g_low) / (g_high - g_low);
+            if !(root > low && root < high) {
+                root = 0.5 * (low + high);
+            }
+            let g = self.shape(span, rise, root).1 - winch_tension;
+            if g.abs() <= 1e-13 * winch_tension {
                 break;
             }
-            let (_, tension) = self.shape(span, rise, mid);
-            if tension < winch_tension {
-                low = mid;
+            if g < 0.0 {
+                low = root;
+                g_low = g;
+                if side == -1 {
+                    g_high *= 0.5;
+                }
+                side = -1;
             } else {
-                high = mid;
+                high = root;
+                g_high = g;
+                if side == 1 {
+                    g_low *= 0.5;
+                }
+                side = 1;
             }
-            if high - low <= 1e-12 * high {
+            if (high - low) <= 1e-12 * high {
+                root = 0.5 * (low + high);
                 break;
             }
         }
-        let (length, _) = self.shape(span, rise, 0.5 * (low + high));
-        length / stretch
+        self.shape(span, rise, root).0 / stretch
     }
 }
 
