@@ -31,6 +31,12 @@
 //! stretch at a few newtons is only millimetres: so the feedforward is led by the lag,
 //! `d_dot + tau * d_ddot` (the inverse of `1/(1 + tau s)` on the feedforward path), with
 //! `d_ddot` the step-to-step difference of the measured `d_dot`.
+//!
+//! All of this assumes a light, stiff tether whose tension follows its stretch at once
+//! ([`TensionModel::Stiff`]). A heavy tether's tension is set by its sag, a spring some hundred
+//! times softer: [`TensionModel::Hanging`] then reels towards the length a catenary model
+//! gives for the target tension, with the tension feedback's gain scheduled on that model's
+//! compliance (docs/control.md §6).
 
 use crate::error::{ControlError, non_negative, positive};
 use crate::hanging::HangingTether;
@@ -121,9 +127,9 @@ pub struct WinchFeedback {
     pub tension: f64,
     /// Distance from the anchor to the attachment point, m.
     pub distance: f64,
-    /// Height of the attachment point above the anchor, m.
+    /// Height of the attachment point above the anchor, m (used by the hanging model).
     pub rise: f64,
-    /// Its rate, m/s (positive when moving away).
+    /// The distance's rate, m/s (positive when moving away).
     pub distance_rate: f64,
     /// Deployed length (the winch's encoder), m.
     pub deployed_length: f64,
