@@ -215,9 +215,9 @@ fn spring_assist_gives_its_designed_tension() {
 }
 
 proptest! {
-    /// Whatever it measures (and however the lead amplifies a jump of `d_dot`), the law's
-    /// command stays within the speed limit and within `a dt` of its previous command
-    /// (tolerance 1e-12 m/s for the rounding of `prev ± a dt`).
+    /// Whatever it measures (and however the lead amplifies a jump of `d_dot`), with either
+    /// tension model, the law's command stays within the speed limit and within `a dt` of its
+    /// previous command (tolerance 1e-12 m/s for the rounding of `prev ± a dt`).
     #[test]
     fn winch_law_respects_the_winch_limits(
         max_speed in 0.1f64..10.0,
@@ -231,16 +231,32 @@ proptest! {
         integral_gain in 0.0f64..1.0,
         time_constant in 0.0f64..0.2,
         previous_distance_rate in -50.0f64..50.0,
+        hanging in proptest::option::of((0.01f64..5.0, 1e2f64..1e6, 0.1f64..20.0, 0.1f64..500.0)),
+        rise_fraction in -1.0f64..=1.0,
     ) {
         let limits = WinchLimits { max_speed, max_acceleration, time_constant };
         let assist = RadialAssist::Spring { stiffness: 20.0, damping: 8.0, tension_min: 1.0, tension_max: 14.0 };
-        let law = FeedforwardTensionController::new(config(integral_gain, limits, assist)).expect("valid");
+        // Either tension model: the hanging one over any tether, gains and geometry (the
+        // attachment anywhere from below the anchor to straight above it).
+        let tension_model = hanging.map_or(TensionModel::Stiff, |(w, ea, length_gain, tension_bandwidth)| {
+            TensionModel::Hanging {
+                tether: HangingTether::new(w, ea).expect("valid"),
+                length_gain,
+                tension_bandwidth,
+            }
+        });
+        let rise = rise_fraction * distance;
+        let law = FeedforwardTensionController::new(FeedforwardTensionConfig {
+            tension_model,
+            ..config(integral_gain, limits, assist)
+        })
+        .expect("valid");
         let state = FeedforwardTensionState {
             tension_error_integral: integral,
             previous_reel_out_speed: previous_fraction * max_speed,
             previous_distance_rate: Some(previous_distance_rate),
         };
-        let feedback = WinchFeedback { tension, distance, rise: 0.0, distance_rate, deployed_length, reference_distance: 10.0 };
+        let feedback = WinchFeedback { tension, distance, rise, distance_rate, deployed_length, reference_distance: 10.0 };
         let command = law.command(&feedback, &state, DT);
         let reel_out = -command.reel_in_speed;
         prop_assert!(reel_out.is_finite());
