@@ -65,6 +65,10 @@ pub struct ForceVectorFeedback {
     /// Unit vector from the anchor towards the vehicle (zero in free flight): the direction
     /// the radial speed limit applies along.
     pub away_from_anchor: DVec3,
+    /// The velocity of the desired position, inertial, m/s (zero for a held waypoint; a
+    /// [`crate::ReferenceShaper`]'s velocity for a shaped one): fed forward, so the law
+    /// damps the velocity error rather than the velocity.
+    pub reference_velocity: DVec3,
 }
 
 /// Which bound an allocated force hit in the vertical channel.
@@ -210,7 +214,8 @@ impl ForceVectorController {
     /// The acceleration the law asks for: PD on the error plus `-k_i * integral`, m/s^2.
     ///
     /// The PD part is written as a velocity loop, `a = k_d (v_d - v)` per axis with
-    /// `v_d = -(k_p / k_d) e`; with a radial speed limit the component of `v_d` along the
+    /// `v_d = v_ref - (k_p / k_d) e` (`v_ref` the reference's velocity, zero for a held
+    /// waypoint); with a radial speed limit the component of `v_d` along the
     /// anchor direction is clamped to `[-limit, limit]` first, so the law never asks to move
     /// towards or away from the anchor faster than the limit, and is the plain PD law
     /// whenever the clamp is inactive.
@@ -225,19 +230,21 @@ impl ForceVectorController {
         let g = self.config.gains;
         let error = feedback.position - reference;
         let v = feedback.velocity;
+        let v_ref = feedback.reference_velocity;
         let pd = DVec3::new(
-            -g.k3 * error.x - g.k4 * v.x,
-            -g.k3 * error.y - g.k4 * v.y,
-            -g.k1 * error.z - g.k2 * v.z,
+            -g.k3 * error.x - g.k4 * (v.x - v_ref.x),
+            -g.k3 * error.y - g.k4 * (v.y - v_ref.y),
+            -g.k1 * error.z - g.k2 * (v.z - v_ref.z),
         );
         let damping = DVec3::new(g.k4, g.k4, g.k2);
         let pd = match self.config.radial_speed_limit {
             Some(limit) if feedback.away_from_anchor != DVec3::ZERO => {
-                let wanted = DVec3::new(
-                    -g.k3 / g.k4 * error.x,
-                    -g.k3 / g.k4 * error.y,
-                    -g.k1 / g.k2 * error.z,
-                );
+                let wanted = v_ref
+                    + DVec3::new(
+                        -g.k3 / g.k4 * error.x,
+                        -g.k3 / g.k4 * error.y,
+                        -g.k1 / g.k2 * error.z,
+                    );
                 let radial = wanted.dot(feedback.away_from_anchor);
                 let excess = radial - radial.clamp(-limit, limit);
                 if excess == 0.0 {

@@ -46,6 +46,15 @@ impl HangingTether {
         winch_tension + self.weight_per_length * rise
     }
 
+    /// The tether's axial wave impedance `sqrt(EA mu)`, N s/m, with `mu = w / gravity`: the
+    /// tension a sudden change of the reel speed by 1 m/s makes at the winch before the wave
+    /// it sends up the tether comes back.
+    #[must_use]
+    #[inline]
+    pub fn wave_impedance(&self, gravity: f64) -> f64 {
+        (self.axial_stiffness * self.weight_per_length / gravity).sqrt()
+    }
+
     /// The static shape carrying the horizontal tension `horizontal` (N, positive) from the
     /// anchor to a point `span` away horizontally and `rise` above: its stretched length and
     /// its winch-end tension.

@@ -18,6 +18,8 @@
 //! - [`FeedforwardTensionController`]: a winch law that follows the vehicle's radial motion
 //!   (feedforward of the anchor-distance rate) plus P or PI tension feedback, slack take-up
 //!   and an optional radial spring ([`RadialAssist`]), within the winch's limits.
+//! - [`ReferenceShaper`]: turns waypoint steps into a path within a speed and an acceleration
+//!   limit, with the path's velocity for the force-vector law's feedforward.
 //!
 //! Controllers with memory (the integrators, the previous winch command) take their state as
 //! an argument and return the next one, so the caller decides when it advances (once per
@@ -51,6 +53,7 @@ mod force_vector;
 mod gains;
 mod hanging;
 mod position;
+mod reference_shaping;
 mod saturation;
 mod tension;
 mod winch_law;
@@ -67,6 +70,7 @@ pub use position::{
     HeightLaw, NormalInHeightLaw, PositionController, PositionControllerConfig, PositionFeedback,
     PositionGains, PositionLimits, ThrustCommand, ThrustInHorizontalLaw,
 };
+pub use reference_shaping::{ReferenceLimits, ReferenceShaper, ShapedReference};
 pub use saturation::clamp_norm;
 pub use tension::TensionController;
 pub use winch_law::{

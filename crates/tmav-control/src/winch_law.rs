@@ -83,10 +83,12 @@ pub enum TensionModel {
     /// no take-up of its own (a slack tether is longer than `L_ref`). The tension feedback
     /// catches what the static model misses (a tether swinging after a fast transit); its gain
     /// is scheduled on the model's compliance `C = -dL_ref/dT` so the tension loop's rate
-    /// `kp' / C` never exceeds `tension_bandwidth`: `kp' = min(kp, tension_bandwidth C)`. A
-    /// sagging tether is soft (C ~ 0.05 m/N) and gets the full `kp`; a short straight one is
-    /// as stiff as its elasticity (C = L/EA ~ 1e-4 m/N), where the full `kp` would make the
-    /// sampled loop unstable.
+    /// `kp' / C` never exceeds `tension_bandwidth`, and capped by `max_feedback_gain`:
+    /// `kp' = min(kp, tension_bandwidth C, max_feedback_gain)`, `e` the filtered tension's
+    /// error. A sagging tether is soft (C ~ 0.05 m/N) and gets the full `kp`; a short straight
+    /// one is as stiff as its elasticity (C = L/EA ~ 1e-4 m/N), where the full `kp` would make
+    /// the sampled loop unstable. The compliance is static: faster than the sag can move, the
+    /// tether answers a reel-speed change with its wave impedance, hence the cap.
     Hanging {
         /// The law's model of the tether.
         tether: HangingTether,
@@ -94,6 +96,17 @@ pub enum TensionModel {
         length_gain: f64,
         /// 1/s: the fastest the tension feedback may close the tension loop.
         tension_bandwidth: f64,
+        /// m/(s N): the tension feedback's ceiling whatever the compliance. A change `dv` of
+        /// the reel speed changes the winch-end tension at once by `Z dv`, `Z = sqrt(EA mu)`
+        /// the tether's axial wave impedance ([`HangingTether::wave_impedance`]), before the
+        /// tether's sag has had time to respond; a sampled feedback of gain `kp'` then loops
+        /// with gain `kp' Z` per step, and chatters from one step to the next above 1. A
+        /// fraction of `1 / Z` keeps it clear (infinite: no ceiling).
+        max_feedback_gain: f64,
+        /// s: time constant of the first-order low-pass filter the measured tension passes
+        /// before the feedback (zero: none). It keeps the tether's string and axial modes,
+        /// which the winch cannot follow, out of the feedback.
+        filter_time_constant: f64,
     },
 }
 
@@ -142,6 +155,9 @@ pub struct WinchFeedback {
 pub struct FeedforwardTensionState {
     /// `integral(T - T_target) dt`, N s.
     pub tension_error_integral: f64,
+    /// The measured tension after the law's low-pass filter, N (`None` before the first
+    /// step; the raw measurement without a filter).
+    pub filtered_tension: Option<f64>,
     /// The reel-out speed commanded at the previous step, m/s.
     pub previous_reel_out_speed: f64,
     /// The anchor-distance rate measured at the previous step, m/s (`None` before the
@@ -190,9 +206,23 @@ impl FeedforwardTensionController {
             }
         }
         non_negative("time_constant", config.limits.time_constant)?;
-        if let TensionModel::Hanging { length_gain, tension_bandwidth, .. } = config.tension_model {
+        if let TensionModel::Hanging {
+            length_gain,
+            tension_bandwidth,
+            max_feedback_gain,
+            filter_time_constant,
+            ..
+        } = config.tension_model
+        {
             positive("tension_model.length_gain", length_gain)?;
             positive("tension_model.tension_bandwidth", tension_bandwidth)?;
+            if max_feedback_gain.is_nan() || max_feedback_gain <= 0.0 {
+                return Err(ControlError::NotPositive {
+                    parameter: "tension_model.max_feedback_gain",
+                    value: max_feedback_gain,
+                });
+            }
+            non_negative("tension_model.filter_time_constant", filter_time_constant)?;
         }
         if let RadialAssist::Spring { stiffness, damping, tension_min, tension_max } =
             config.radial_assist
@@ -259,7 +289,7 @@ impl FeedforwardTensionController {
     ) -> WinchCommand {
         let c = &self.config;
         let tension_target = self.tension_target(feedback);
-        let error = feedback.tension - tension_target;
+        let error = self.filtered_tension(state, feedback, dt) - tension_target;
         let slack = feedback.tension < c.slack_threshold;
         let slack_length = if slack && c.tension_model == TensionModel::Stiff {
             (feedback.deployed_length - feedback.distance.max(c.min_length)).max(0.0)
@@ -274,7 +304,13 @@ impl FeedforwardTensionController {
         };
         let (length_correction, proportional_gain) = match c.tension_model {
             TensionModel::Stiff => (0.0, c.proportional_gain),
-            TensionModel::Hanging { tether, length_gain, tension_bandwidth } => {
+            TensionModel::Hanging {
+                tether,
+                length_gain,
+                tension_bandwidth,
+                max_feedback_gain,
+                ..
+            } => {
                 let span = (feedback.distance * feedback.distance - feedback.rise * feedback.rise)
                     .max(0.0)
                     .sqrt();
@@ -288,7 +324,9 @@ impl FeedforwardTensionController {
                     / (2.0 * step);
                 (
                     length_gain * (reference - feedback.deployed_length),
-                    c.proportional_gain.min(tension_bandwidth * compliance.max(0.0)),
+                    c.proportional_gain
+                        .min(tension_bandwidth * compliance.max(0.0))
+                        .min(max_feedback_gain),
                 )
             }
         };
@@ -320,6 +358,28 @@ impl FeedforwardTensionController {
         }
     }
 
+    /// The tension the feedback acts on this step: the measurement through a first-order
+    /// low-pass filter of the hanging model's `filter_time_constant` (exact for a measurement
+    /// held over the step), or the raw measurement (no filter, or the first step).
+    #[must_use]
+    #[inline]
+    pub fn filtered_tension(
+        &self,
+        state: &FeedforwardTensionState,
+        feedback: &WinchFeedback,
+        dt: f64,
+    ) -> f64 {
+        match (self.config.tension_model, state.filtered_tension) {
+            (TensionModel::Hanging { filter_time_constant, .. }, Some(previous))
+                if filter_time_constant > 0.0 =>
+            {
+                previous
+                    + (1.0 - (-dt / filter_time_constant).exp()) * (feedback.tension - previous)
+            }
+            _ => feedback.tension,
+        }
+    }
+
     /// The state after a step of `dt` seconds that applied `command` (computed by
     /// [`Self::command`] from `feedback`). The integral runs only while the tether is taut,
     /// and while the command is limited only in the direction that relieves the limit.
@@ -334,7 +394,7 @@ impl FeedforwardTensionController {
     ) -> FeedforwardTensionState {
         let mut integral = state.tension_error_integral;
         if self.config.integral_gain > 0.0 && !command.slack {
-            let error = feedback.tension - command.tension_target;
+            let error = self.filtered_tension(state, feedback, dt) - command.tension_target;
             let limited_out = -command.reel_in_speed;
             // The integral adds ki * error * dt to the reel-out speed: only allowed towards
             // the feasible range when the command was cut.
@@ -351,6 +411,7 @@ impl FeedforwardTensionController {
             tension_error_integral: integral,
             previous_reel_out_speed: -command.reel_in_speed,
             previous_distance_rate: Some(feedback.distance_rate),
+            filtered_tension: Some(self.filtered_tension(state, feedback, dt)),
         }
     }
 }

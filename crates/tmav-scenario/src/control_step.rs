@@ -9,7 +9,8 @@
 
 use glam::DVec3;
 use tmav_control::{
-    AttitudeFeedback, FeedforwardTensionState, ForceVectorFeedback, PositionFeedback, WinchFeedback,
+    AttitudeFeedback, FeedforwardTensionState, ForceVectorFeedback, PositionFeedback,
+    ShapedReference, WinchFeedback,
 };
 
 use crate::closed_loop::{ClosedLoopState, Commands, TetherReading};
@@ -24,6 +25,9 @@ pub struct SampledState {
     pub winch_law: FeedforwardTensionState,
     /// The winch's actual reel-in speed over the last step, m/s (at rest at t = 0).
     pub winch_speed: f64,
+    /// The force-vector law's shaped reference (`None` before the first step: it then starts
+    /// at rest at the vehicle's position).
+    pub shaped_reference: Option<ShapedReference>,
 }
 
 impl SampledState {
@@ -34,8 +38,10 @@ impl SampledState {
             tension_error_integral: 0.0,
             previous_reel_out_speed: 0.0,
             previous_distance_rate: None,
+            filtered_tension: None,
         },
         winch_speed: 0.0,
+        shaped_reference: None,
     };
 }
 
@@ -57,6 +63,18 @@ pub fn control_step(
     let body = &state.body;
     let dt = scenario.dt;
     let mut next = *sampled;
+    // The reference the laws track: the waypoint, or the force-vector law's shaped reference
+    // at this step (advanced for the next).
+    let shaper = scenario.force_vector.as_ref().and_then(|law| law.reference_shaper);
+    let (law_reference, reference_velocity) = match shaper {
+        None => (reference, DVec3::ZERO),
+        Some(shaper) => {
+            let shaped =
+                sampled.shaped_reference.unwrap_or_else(|| ShapedReference::at_rest(body.position));
+            next.shaped_reference = Some(shaper.step(&shaped, reference, dt));
+            (shaped.position, shaped.velocity)
+        }
+    };
     let (thrust, normal) = match &scenario.force_vector {
         None => {
             let feedback = PositionFeedback {
@@ -102,11 +120,12 @@ pub fn control_step(
                 velocity: body.velocity,
                 tether_force: toward_anchor * compensated,
                 away_from_anchor,
+                reference_velocity,
             };
             let integral = sampled.position_integral;
-            let command = law.controller.command(&feedback, reference, integral);
+            let command = law.controller.command(&feedback, law_reference, integral);
             next.position_integral =
-                law.controller.integral_after(integral, &feedback, reference, &command, dt);
+                law.controller.integral_after(integral, &feedback, law_reference, &command, dt);
             (command.thrust, command.normal)
         }
     };
@@ -129,7 +148,7 @@ pub fn control_step(
                         rise: reading.attachment.z - setup.anchor.z,
                         distance_rate: reading.span.distance_rate,
                         deployed_length: state.tether.length,
-                        reference_distance: (reference - setup.anchor).length(),
+                        reference_distance: (law_reference - setup.anchor).length(),
                     };
                     let command = law.command(&feedback, &sampled.winch_law, dt);
                     next.winch_law = law.state_after(&sampled.winch_law, &feedback, &command, dt);

@@ -235,7 +235,7 @@ pub(crate) fn validate(
     c.non_negative("tether.tension_control.setpoint", spec.tension_control.setpoint);
     let controller =
         TensionController::new(spec.tension_control.gain, spec.tension_control.setpoint).ok();
-    let winch_law = winch_law(c, &spec.tension_control, winch.as_ref());
+    let winch_law = winch_law(c, &spec.tension_control, winch.as_ref(), gravity);
     let sensor = tension_sensor(c, &spec.tension_control.tension_sensor, dt);
     let material = TetherMaterial::new(
         spec.diameter,

@@ -6,8 +6,8 @@ use tmav_control::{
     AttitudeController, FeedforwardTensionConfig, FeedforwardTensionController, ForceVectorConfig,
     ForceVectorController, HangingTether, HeightLaw, IntegralAction, NormalInHeightLaw,
     PositionController, PositionControllerConfig, PositionGains, PositionLimits, RadialAssist,
-    SecondOrderDesign, TensionController, TensionModel, ThrustInHorizontalLaw, WinchLimits,
-    design_second_order,
+    ReferenceLimits, ReferenceShaper, SecondOrderDesign, TensionController, TensionModel,
+    ThrustInHorizontalLaw, WinchLimits, design_second_order,
 };
 use tmav_integrate::Method;
 use tmav_multirotor::{GroundPlane, RigidBodyParams, RigidBodyState};
@@ -84,6 +84,8 @@ pub struct ForceVectorLaw {
     pub controller: ForceVectorController,
     /// What it compensates.
     pub tether_force: TetherForceSource,
+    /// The shaping of the waypoint steps (`None`: the steps themselves).
+    pub reference_shaper: Option<ReferenceShaper>,
 }
 
 /// The tether force the force-vector law compensates, along the geometric tether direction.
@@ -509,7 +511,8 @@ impl Scenario {
                 c.non_negative("tether.tension_control.setpoint", tension_control.setpoint);
                 let controller =
                     TensionController::new(tension_control.gain, tension_control.setpoint).ok();
-                let winch_law = winch_law(&mut c, tension_control, winch.as_ref());
+                let winch_law =
+                    winch_law(&mut c, tension_control, winch.as_ref(), spec.environment.gravity);
                 let tension_sensor = tension_sensor(
                     &mut c,
                     &tension_control.tension_sensor,
@@ -695,6 +698,7 @@ fn force_vector_law(
         tether_force,
         integral,
         radial_speed_limit,
+        reference_shaping,
     }) = &pc.law
     else {
         return None;
@@ -761,6 +765,17 @@ fn force_vector_law(
             "must be none without a tether: there is no anchor to be radial to",
         );
     }
+    let reference_shaper = match reference_shaping {
+        ReferenceShapingSpec::None => Some(None),
+        ReferenceShapingSpec::Limited(ReferenceLimitsSpec { max_speed, max_acceleration }) => {
+            let path = "position_control.law.reference_shaping";
+            let valid = c.positive(&format!("{path}.max_speed"), *max_speed)
+                & c.positive(&format!("{path}.max_acceleration"), *max_acceleration);
+            let limits =
+                ReferenceLimits { max_speed: *max_speed, max_acceleration: *max_acceleration };
+            valid.then(|| ReferenceShaper::new(limits).ok()).flatten().map(Some)
+        }
+    };
     let controller = gains.and_then(|gains| {
         ForceVectorController::new(ForceVectorConfig {
             mass: spec.vehicle.mass,
@@ -776,7 +791,11 @@ fn force_vector_law(
         })
         .ok()
     });
-    Some(controller.map(|controller| ForceVectorLaw { controller, tether_force }))
+    Some(controller.zip(reference_shaper).map(|(controller, reference_shaper)| ForceVectorLaw {
+        controller,
+        tether_force,
+        reference_shaper,
+    }))
 }
 
 /// The winch of `tether.winch`.
@@ -801,6 +820,7 @@ pub(crate) fn winch_law(
     c: &mut Checker,
     spec: &TensionControlSpec,
     winch: Option<&Winch>,
+    gravity: f64,
 ) -> Option<WinchLaw> {
     let WinchLawSpec::Feedforward(FeedforwardWinchLawSpec {
         integral_gain,
@@ -866,19 +886,26 @@ pub(crate) fn winch_law(
             axial_stiffness,
             length_gain,
             tension_bandwidth,
+            impedance_fraction,
+            filter_time_constant,
         }) => {
             let path = format!("{path}.tension_model");
             let valid = c.positive(&format!("{path}.weight_per_length"), *weight_per_length)
                 & c.positive(&format!("{path}.axial_stiffness"), *axial_stiffness)
                 & c.positive(&format!("{path}.length_gain"), *length_gain)
-                & c.positive(&format!("{path}.tension_bandwidth"), *tension_bandwidth);
-            valid.then_some(TensionModel::Hanging {
-                tether: HangingTether {
-                    weight_per_length: *weight_per_length,
-                    axial_stiffness: *axial_stiffness,
-                },
+                & c.positive(&format!("{path}.tension_bandwidth"), *tension_bandwidth)
+                & c.positive(&format!("{path}.impedance_fraction"), *impedance_fraction)
+                & c.non_negative(&format!("{path}.filter_time_constant"), *filter_time_constant);
+            let tether = HangingTether {
+                weight_per_length: *weight_per_length,
+                axial_stiffness: *axial_stiffness,
+            };
+            (valid && gravity > 0.0).then(|| TensionModel::Hanging {
+                tether,
                 length_gain: *length_gain,
                 tension_bandwidth: *tension_bandwidth,
+                max_feedback_gain: impedance_fraction / tether.wave_impedance(gravity),
+                filter_time_constant: *filter_time_constant,
             })
         }
     };
@@ -955,6 +982,13 @@ fn refuse_discrete_states_in_continuous_timing(c: &mut Checker, spec: &ScenarioS
     }) = &spec.position_control.law
     {
         discrete.push("position_control.law.integral (an integrator)");
+    }
+    if let PositionLawSpec::ForceVector(ForceVectorLawSpec {
+        reference_shaping: ReferenceShapingSpec::Limited(_),
+        ..
+    }) = &spec.position_control.law
+    {
+        discrete.push("position_control.law.reference_shaping (the shaped reference's state)");
     }
     if let TetherSpec::LumpedMass(_) = &spec.tether {
         discrete.push("tether (a lumped-mass tether advances once per step)");

@@ -375,6 +375,46 @@ pub struct ForceVectorLawSpec {
     pub integral: IntegralSpec,
     /// The largest speed towards or away from the anchor the law asks for.
     pub radial_speed_limit: RadialSpeedLimitSpec,
+    /// How the waypoint steps reach the law.
+    pub reference_shaping: ReferenceShapingSpec,
+}
+
+/// The force-vector law's reference shaping.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum ReferenceShapingSpec {
+    /// The waypoints as steps (the paper's reference).
+    None,
+    /// A reference point moved towards each waypoint within a speed and an acceleration
+    /// limit, its velocity fed forward.
+    Limited(ReferenceLimitsSpec),
+}
+
+/// The limits of a shaped reference.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceLimitsSpec {
+    /// m/s, positive.
+    pub max_speed: f64,
+    /// m/s^2, positive.
+    pub max_acceleration: f64,
+}
+
+impl Tagged for ReferenceShapingSpec {
+    const KINDS: &'static [&'static str] = &["none", "limited"];
+
+    fn from_body<'de, A: MapAccess<'de>>(kind: &str, body: Body<A>) -> Result<Self, A::Error> {
+        match kind {
+            "none" => body.unit().map(|()| Self::None),
+            _ => body.fields().map(Self::Limited),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for ReferenceShapingSpec {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        tagged::deserialize(deserializer)
+    }
 }
 
 /// The force-vector law's radial speed limit.
@@ -932,8 +972,14 @@ pub struct HangingTensionModelSpec {
     /// The rate at which the deployed length closes on the model's, 1/s (positive).
     pub length_gain: f64,
     /// The fastest the tension feedback may close the tension loop, 1/s (positive): its gain
-    /// is `min(gain, tension_bandwidth * compliance)`.
+    /// is `min(gain, tension_bandwidth * compliance, impedance_fraction / Z)`.
     pub tension_bandwidth: f64,
+    /// The tension feedback's ceiling as a fraction of `1 / Z`, `Z = sqrt(EA mu)` the
+    /// tether's axial wave impedance with `mu = weight_per_length / gravity` (positive).
+    pub impedance_fraction: f64,
+    /// Time constant of the low-pass filter on the measured tension before the feedback, s
+    /// (>= 0; zero: none).
+    pub filter_time_constant: f64,
 }
 
 impl Tagged for TensionModelSpec {

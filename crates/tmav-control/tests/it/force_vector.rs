@@ -31,7 +31,13 @@ fn controller(integral: IntegralAction) -> ForceVectorController {
 }
 
 fn feedback(position: DVec3, velocity: DVec3, tether_force: DVec3) -> ForceVectorFeedback {
-    ForceVectorFeedback { position, velocity, tether_force, away_from_anchor: DVec3::ZERO }
+    ForceVectorFeedback {
+        position,
+        velocity,
+        tether_force,
+        away_from_anchor: DVec3::ZERO,
+        reference_velocity: DVec3::ZERO,
+    }
 }
 
 /// Unsaturated, `f n + F_t = m (a_PD + g e_z)`: the tether force is cancelled in all three
@@ -211,8 +217,8 @@ fn assert_bounds(thrust: f64, normal: DVec3, limits: &PositionLimits) -> Result<
 
 proptest! {
     /// The saturation guarantees of the paper's law carry over: for any state, tether force,
-    /// integral, radial speed limit and limits, `fmin <= f <= fmax`, `|n| = 1`, tilt
-    /// `<= phi_max`.
+    /// integral, radial speed limit, reference velocity and limits, `fmin <= f <= fmax`,
+    /// `|n| = 1`, tilt `<= phi_max`.
     #[test]
     fn force_vector_law_keeps_thrust_and_tilt_bounds(
         limits in limits_strategy(),
@@ -224,6 +230,7 @@ proptest! {
         ki in (0.0f64..10.0, 0.0f64..10.0, 0.01f64..100.0),
         radial_speed_limit in proptest::option::of(0.01f64..100.0),
         away in vector(1.0),
+        reference_velocity in vector(1e2),
     ) {
         let away_from_anchor = away.normalize_or_zero();
         let law = ForceVectorController::new(ForceVectorConfig {
@@ -234,7 +241,13 @@ proptest! {
             integral: IntegralAction::Conditional { height_gain: ki.0, horizontal_gain: ki.1, max_acceleration: ki.2 },
             radial_speed_limit,
         }).expect("valid");
-        let fb = ForceVectorFeedback { position, velocity, tether_force: tether, away_from_anchor };
+        let fb = ForceVectorFeedback {
+            position,
+            velocity,
+            tether_force: tether,
+            away_from_anchor,
+            reference_velocity,
+        };
         let command = law.command(&fb, reference, integral);
         assert_bounds(command.thrust, command.normal, &limits)?;
         // The integral state after a step stays within its authority bound.
@@ -277,7 +290,13 @@ fn limited(limit: f64, integral: IntegralAction) -> ForceVectorController {
 }
 
 fn radial(position: DVec3, velocity: DVec3, away_from_anchor: DVec3) -> ForceVectorFeedback {
-    ForceVectorFeedback { position, velocity, tether_force: DVec3::ZERO, away_from_anchor }
+    ForceVectorFeedback {
+        position,
+        velocity,
+        tether_force: DVec3::ZERO,
+        away_from_anchor,
+        reference_velocity: DVec3::ZERO,
+    }
 }
 
 /// Near the reference the wanted velocity `-(k_p/k_d) e` is far below the limit along the
@@ -407,4 +426,25 @@ fn radial_limit_leaves_the_tangential_components_alone() {
             assert!((set_point.dot(t) - wanted(e).dot(t)).abs() < 1e-12, "{set_point}");
         }
     }
+}
+
+/// With the reference moving at `v_ref`, the PD law damps the velocity error: a vehicle on the
+/// reference and moving with it is asked for no acceleration at all (only gravity and the
+/// tether are compensated), and one at rest there is asked for `k_d v_ref` per axis. Worked by
+/// hand with the paper's gains; tolerance 1e-12 m/s^2 (a few ulps of the products).
+#[test]
+fn reference_velocity_is_fed_forward() {
+    let law = controller(IntegralAction::None);
+    let g = paper_gains();
+    let v_ref = DVec3::new(1.5, -0.5, 0.25);
+    let moving_with_it = ForceVectorFeedback {
+        reference_velocity: v_ref,
+        ..feedback(DVec3::new(1.0, 2.0, 3.0), v_ref, DVec3::ZERO)
+    };
+    let a = law.desired_acceleration(&moving_with_it, DVec3::new(1.0, 2.0, 3.0), DVec3::ZERO);
+    assert!(a.length() < 1e-12, "a = {a}");
+    let at_rest = ForceVectorFeedback { velocity: DVec3::ZERO, ..moving_with_it };
+    let a = law.desired_acceleration(&at_rest, DVec3::new(1.0, 2.0, 3.0), DVec3::ZERO);
+    let expected = DVec3::new(g.k4 * v_ref.x, g.k4 * v_ref.y, g.k2 * v_ref.z);
+    assert!((a - expected).length() < 1e-12, "a = {a}, expected {expected}");
 }

@@ -9,5 +9,6 @@ mod errors;
 mod force_vector;
 mod gains;
 mod position;
+mod reference_shaping;
 mod tension;
 mod winch_law;

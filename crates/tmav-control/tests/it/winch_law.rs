@@ -232,6 +232,8 @@ proptest! {
         time_constant in 0.0f64..0.2,
         previous_distance_rate in -50.0f64..50.0,
         hanging in proptest::option::of((0.01f64..5.0, 1e2f64..1e6, 0.1f64..20.0, 0.1f64..500.0)),
+        hanging_feedback_limits in (1e-4f64..1.0, 0.0f64..0.1),
+        filtered_tension in proptest::option::of(-50.0f64..500.0),
         rise_fraction in -1.0f64..=1.0,
     ) {
         let limits = WinchLimits { max_speed, max_acceleration, time_constant };
@@ -243,6 +245,8 @@ proptest! {
                 tether: HangingTether::new(w, ea).expect("valid"),
                 length_gain,
                 tension_bandwidth,
+                max_feedback_gain: hanging_feedback_limits.0,
+                filter_time_constant: hanging_feedback_limits.1,
             }
         });
         let rise = rise_fraction * distance;
@@ -255,6 +259,7 @@ proptest! {
             tension_error_integral: integral,
             previous_reel_out_speed: previous_fraction * max_speed,
             previous_distance_rate: Some(previous_distance_rate),
+            filtered_tension,
         };
         let feedback = WinchFeedback { tension, distance, rise, distance_rate, deployed_length, reference_distance: 10.0 };
         let command = law.command(&feedback, &state, DT);
@@ -290,6 +295,8 @@ fn hanging_law_with_bandwidth(
             tether: hanging_model(),
             length_gain,
             tension_bandwidth,
+            max_feedback_gain: f64::INFINITY,
+            filter_time_constant: 0.0,
         },
         ..config(0.0, limits, RadialAssist::None)
     })
@@ -406,5 +413,90 @@ fn hanging_model_needs_a_positive_tension_bandwidth() {
     for bandwidth in [0.0, -1.0, f64::NAN] {
         let error = hanging_law_with_bandwidth(2.0, bandwidth).expect_err("refused");
         assert!(error.to_string().contains("tension_model.tension_bandwidth"), "{error}");
+    }
+}
+
+/// `sqrt(EA mu)` for the paper's tether: `sqrt(11 224 N * 0.08 kg/m)` = 29.966 N s/m, with
+/// `mu` recovered from `w / g` (tolerance 1e-12 relative: one square root and a division).
+#[test]
+fn wave_impedance_is_the_square_root_of_stiffness_times_density() {
+    let impedance = hanging_model().wave_impedance(9.796);
+    let expected = (11_224.0f64 * 0.08).sqrt();
+    assert!((impedance - expected).abs() < 1e-12 * expected, "{impedance} vs {expected}");
+}
+
+fn hanging_law_with_feedback_limits(
+    proportional_gain: f64,
+    max_feedback_gain: f64,
+    filter_time_constant: f64,
+) -> Result<FeedforwardTensionController, ControlError> {
+    let limits = WinchLimits { max_speed: 1.0, max_acceleration: 100.0, time_constant: 0.0 };
+    FeedforwardTensionController::new(FeedforwardTensionConfig {
+        proportional_gain,
+        tension_model: TensionModel::Hanging {
+            tether: hanging_model(),
+            length_gain: 2.0,
+            tension_bandwidth: 1e6,
+            max_feedback_gain,
+            filter_time_constant,
+        },
+        ..config(0.0, limits, RadialAssist::None)
+    })
+}
+
+/// The ceiling on the feedback gain applies whatever the compliance: on the sagging tether
+/// (where the bandwidth leaves `kp` = 0.1 m/(s N) in full) a 1 N error at the model's own
+/// length pays out `min(kp, max_feedback_gain) * 1 N` and nothing else (tolerance 1e-12 m/s:
+/// the length term is `length_gain (L_ref - L)` with `L = L_ref` computed the same way).
+#[test]
+fn feedback_gain_is_capped_by_the_ceiling() {
+    let tether = hanging_model();
+    let at_reference = hanging_feedback(6.0, tether.deployed_length(6.0, 8.0, 5.0));
+    for (ceiling, expected) in [(f64::INFINITY, 0.1), (0.5 / 29.966, 0.5 / 29.966), (1.0, 0.1)] {
+        let law = hanging_law_with_feedback_limits(0.1, ceiling, 0.0).expect("valid");
+        let command = law.command(&at_reference, &FeedforwardTensionState::default(), DT);
+        assert!(
+            (-command.reel_in_speed - expected).abs() < 1e-12,
+            "ceiling {ceiling}: {command:?}"
+        );
+    }
+}
+
+/// The filter is the exact discretisation of `tau T_f' = T - T_f` for a measurement held over
+/// the step: a step of the measured tension from 5 N to 6 N reaches `1 - exp(-k dt / tau)` of
+/// the step after `k` steps (tolerance 1e-12 N: the recursion's rounding over 50 steps). The
+/// first step (no filter state yet) and a zero time constant pass the measurement through.
+#[test]
+fn tension_filter_is_a_first_order_lag() {
+    let tau = 0.01;
+    let law = hanging_law_with_feedback_limits(0.1, f64::INFINITY, tau).expect("valid");
+    let tether = hanging_model();
+    let mut feedback = hanging_feedback(5.0, tether.deployed_length(6.0, 8.0, 5.0));
+    let first = FeedforwardTensionState::default();
+    assert_eq!(law.filtered_tension(&first, &feedback, DT), 5.0);
+    let mut state = FeedforwardTensionState { filtered_tension: Some(5.0), ..first };
+    feedback.tension = 6.0;
+    for k in 1..=50 {
+        let command = law.command(&feedback, &state, DT);
+        state = law.state_after(&state, &feedback, &command, DT);
+        let expected = 5.0 + (1.0 - (-(k as f64) * DT / tau).exp());
+        let filtered = state.filtered_tension.expect("set after a step");
+        assert!((filtered - expected).abs() < 1e-12, "step {k}: {filtered} vs {expected}");
+    }
+    let unfiltered = hanging_law_with_feedback_limits(0.1, f64::INFINITY, 0.0).expect("valid");
+    assert_eq!(unfiltered.filtered_tension(&state, &feedback, DT), 6.0);
+}
+
+/// A ceiling that is not positive and a negative or NaN filter time constant are refused,
+/// naming the field.
+#[test]
+fn hanging_model_feedback_limits_are_checked() {
+    for ceiling in [0.0, -1.0, f64::NAN] {
+        let error = hanging_law_with_feedback_limits(0.1, ceiling, 0.0).expect_err("refused");
+        assert!(error.to_string().contains("tension_model.max_feedback_gain"), "{error}");
+    }
+    for tau in [-0.01, f64::NAN, f64::INFINITY] {
+        let error = hanging_law_with_feedback_limits(0.1, 1.0, tau).expect_err("refused");
+        assert!(error.to_string().contains("tension_model.filter_time_constant"), "{error}");
     }
 }

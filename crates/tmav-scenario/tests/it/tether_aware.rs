@@ -64,44 +64,35 @@ fn tether_aware_laws_make_the_tether_help() {
     }
 }
 
-/// The heavy-tether laws on the lumped-mass tether (docs/control.md §6) against free flight
-/// under the same position law: lower hover-window RMS error (all windows, and those after the
-/// disturbance starts); no slack once the vehicle is 2.5 m from the winch (the slack left is
-/// the lift-off, while the tether has fewer than five segments out and single nodes being
-/// picked up dominate its dynamics); and a peak tension at least
-/// five times below the paper laws' on the same tether. The peak is not yet under `3 T*`
-/// (issue 3 stays open for it), so that is not asserted.
+/// The heavy-tether laws on the lumped-mass tether (docs/control.md §6) meet the issue's
+/// claims: lower hover-window RMS error than free flight (all windows, and those after the
+/// disturbance starts), both under the paper's step reference (`free-aware`) and under the
+/// same shaped reference (`free-aware-shaped`); the tether never slack after it is first taut
+/// (30 ms after the start, the vehicle still on the ground); and the peak tension at the
+/// winch, every step, under `3 T*`.
 #[test]
 fn heavy_tether_laws_make_the_lumped_tether_help() {
     let scenario = load("tethered-aware-lumped");
-    let output = run_with(&scenario, Recording::Samples).expect("fixture runs");
-    let t = &output.summary;
-    let f = summary(&load("free-aware"));
-    assert!(
-        t.rms_error_hover < f.rms_error_hover,
-        "{} vs {}",
-        t.rms_error_hover,
-        f.rms_error_hover
-    );
-    let (t_after, f_after) =
-        (t.rms_error_hover_after_disturbance, f.rms_error_hover_after_disturbance);
-    assert!(t_after.zip(f_after).is_some_and(|(t, f)| t < f), "{t_after:?} vs {f_after:?}");
-    let lifted = output
-        .samples
-        .iter()
-        .find(|s| s.anchor_distance > 2.5)
-        .expect("the vehicle climbs away from the winch")
-        .time;
-    let late_slack: Vec<f64> =
-        output.samples.iter().filter(|s| s.time > lifted && s.slack).map(|s| s.time).collect();
-    assert!(late_slack.is_empty(), "slack after lift-off at {lifted} s: {late_slack:?}");
-    let paper = summary(&load("paper-tethered-lumped"));
-    assert!(
-        5.0 * t.max_tension < paper.max_tension,
-        "peak {} N vs the paper laws' {} N",
-        t.max_tension,
-        paper.max_tension
-    );
+    let t = summary(&scenario);
+    for free in ["free-aware", "free-aware-shaped"] {
+        let f = summary(&load(free));
+        assert!(
+            t.rms_error_hover < f.rms_error_hover,
+            "{free}: {} vs {}",
+            t.rms_error_hover,
+            f.rms_error_hover
+        );
+        let (t_after, f_after) =
+            (t.rms_error_hover_after_disturbance, f.rms_error_hover_after_disturbance);
+        assert!(
+            t_after.zip(f_after).is_some_and(|(t, f)| t < f),
+            "{free}: {t_after:?} vs {f_after:?}"
+        );
+    }
+    assert!(t.first_taut_time.is_some_and(|time| time < 0.1), "{:?}", t.first_taut_time);
+    assert_eq!(t.slack_time_after_taut, 0.0, "slack after the first taut instant");
+    let limit = 3.0 * setpoint(&scenario);
+    assert!(t.max_tension < limit, "peak tension {} N >= {limit} N", t.max_tension);
 }
 
 /// Compensating the measured tether force vector while the winch holds a constant tension

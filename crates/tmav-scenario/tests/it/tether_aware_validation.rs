@@ -140,6 +140,7 @@ fn integral_needs_a_positive_authority() {
             max_acceleration: 0.0,
         }),
         radial_speed_limit: RadialSpeedLimitSpec::None,
+        reference_shaping: ReferenceShapingSpec::None,
     });
     let found = errors(spec);
     assert!(found.iter().any(|e| e.path == "position_control.law.integral.horizontal_gain"));
@@ -180,6 +181,7 @@ fn force_vector(
         tether_force,
         integral: IntegralSpec::None,
         radial_speed_limit,
+        reference_shaping: ReferenceShapingSpec::None,
     })
 }
 
@@ -243,6 +245,8 @@ fn hanging_tension_model_needs_positive_parameters() {
         axial_stiffness: 11_224.0,
         length_gain: 2.0,
         tension_bandwidth: 50.0,
+        impedance_fraction: 1.0,
+        filter_time_constant: 0.01,
     };
     let path = "tether.tension_control.law.tension_model";
     let spec = with_tension_model(TensionModelSpec::Hanging(HangingTensionModelSpec {
@@ -265,6 +269,20 @@ fn hanging_tension_model_needs_positive_parameters() {
         ..good.clone()
     }));
     assert_refused(spec, &format!("{path}.tension_bandwidth"), "positive");
+    for fraction in [0.0, -1.0, f64::NAN] {
+        let spec = with_tension_model(TensionModelSpec::Hanging(HangingTensionModelSpec {
+            impedance_fraction: fraction,
+            ..good.clone()
+        }));
+        assert_refused(spec, &format!("{path}.impedance_fraction"), "positive");
+    }
+    for tau in [-0.01, f64::NAN] {
+        let spec = with_tension_model(TensionModelSpec::Hanging(HangingTensionModelSpec {
+            filter_time_constant: tau,
+            ..good.clone()
+        }));
+        assert_refused(spec, &format!("{path}.filter_time_constant"), "");
+    }
     // The valid model is accepted, so the refusals above are the parameters'.
     assert!(Scenario::from_spec(with_tension_model(TensionModelSpec::Hanging(good))).is_ok());
 }
@@ -279,6 +297,8 @@ fn unknown_field_in_tension_model_is_refused() {
         axial_stiffness: 11_224.0,
         length_gain: 2.0,
         tension_bandwidth: 50.0,
+        impedance_fraction: 1.0,
+        filter_time_constant: 0.01,
     }));
     let mut value = serde_json::to_value(&spec).expect("serialisable");
     let model = &mut value["tether"]["tension_control"]["law"]["tension_model"];
@@ -295,4 +315,51 @@ fn unknown_field_in_tension_model_is_refused() {
     let error = parse_spec(&text).expect_err("unknown field");
     assert!(error.path.starts_with("tether.tension_control.law.tension_model"), "{error}");
     assert!(error.rule.contains("unknown field"), "{error}");
+}
+
+/// The fixture's force-vector law with the given reference shaping.
+fn with_shaping(reference_shaping: ReferenceShapingSpec) -> ScenarioSpec {
+    let mut spec = aware();
+    match &mut spec.position_control.law {
+        PositionLawSpec::ForceVector(law) => law.reference_shaping = reference_shaping,
+        other => panic!("the fixture's position law is force_vector, got {other:?}"),
+    }
+    spec
+}
+
+/// Both shaping limits must be positive and finite; each is named. The valid shaping is
+/// accepted, so the refusals are the limits'.
+#[test]
+fn reference_shaping_needs_positive_limits() {
+    let path = "position_control.law.reference_shaping";
+    for (max_speed, max_acceleration, field) in [
+        (0.0, 1.0, "max_speed"),
+        (f64::NAN, 1.0, "max_speed"),
+        (2.0, -1.0, "max_acceleration"),
+        (2.0, f64::INFINITY, "max_acceleration"),
+    ] {
+        let spec = with_shaping(ReferenceShapingSpec::Limited(ReferenceLimitsSpec {
+            max_speed,
+            max_acceleration,
+        }));
+        assert_refused(spec, &format!("{path}.{field}"), "positive");
+    }
+    let shaped = ReferenceShapingSpec::Limited(ReferenceLimitsSpec {
+        max_speed: 2.0,
+        max_acceleration: 1.0,
+    });
+    assert!(Scenario::from_spec(with_shaping(shaped)).is_ok());
+}
+
+/// The shaped reference is a per-step state: continuous timing is refused, naming it.
+#[test]
+fn reference_shaping_needs_the_zero_order_hold() {
+    let mut spec = with_shaping(ReferenceShapingSpec::Limited(ReferenceLimitsSpec {
+        max_speed: 2.0,
+        max_acceleration: 1.0,
+    }));
+    spec.simulation.control_timing = ControlTimingSpec::Continuous;
+    let found = errors(spec);
+    let error = found.iter().find(|e| e.path == "simulation.control_timing").expect("refused");
+    assert!(error.rule.contains("position_control.law.reference_shaping"), "{}", error.rule);
 }
