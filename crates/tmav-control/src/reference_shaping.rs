@@ -23,6 +23,24 @@
 //! waypoint, arriving at rest within a step or two of `D / v + v / a` (`D >= v^2 / a`).
 //! A waypoint that changes while the point is moving is handled the same way: the point
 //! brakes and turns within the acceleration limit.
+//!
+//! ```
+//! use glam::DVec3;
+//! use tmav_control::{ReferenceLimits, ReferenceShaper, ShapedReference};
+//!
+//! let shaper = ReferenceShaper::new(ReferenceLimits { max_speed: 2.0, max_acceleration: 1.0 })?;
+//! let waypoint = DVec3::new(0.0, -8.5, 0.0);
+//! let mut reference = ShapedReference::at_rest(DVec3::ZERO);
+//! let mut steps = 0;
+//! while reference != ShapedReference::at_rest(waypoint) {
+//!     reference = shaper.step(&reference, waypoint, 0.002);
+//!     assert!(reference.velocity.length() <= 2.0);
+//!     steps += 1;
+//! }
+//! // The trapezoid: 8.5 m / 2 m/s + 2 m/s / 1 m/s^2 = 6.25 s.
+//! assert!((steps as f64 * 0.002 - 6.25).abs() < 0.01);
+//! # Ok::<(), tmav_control::ControlError>(())
+//! ```
 
 use glam::DVec3;
 

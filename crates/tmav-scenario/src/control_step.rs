@@ -1,7 +1,8 @@
 //! One control step: the measurements in, the commands and the controllers' next states out.
 //!
-//! The controllers' memories (the force-vector law's integral, the feedforward winch law's
-//! integral and previous command, a dynamic winch's reel speed) are discrete-time states:
+//! The controllers' memories (the force-vector law's integral and shaped reference, the
+//! feedforward winch law's integral, previous command and filtered tension, a dynamic winch's
+//! reel speed) are discrete-time states:
 //! under the zero-order hold (D14) they advance once per step, from the state at its start,
 //! and stay fixed over it. They are kept in [`SampledState`], outside the RK4 state, so the
 //! integrator never sees a quantity that only changes at step instants; the load cell's delay
