@@ -6,7 +6,7 @@
 
 use std::path::Path;
 
-use tmav_scenario::spec::TetherSpec;
+use tmav_scenario::spec::{DisturbanceSpec, TetherSpec};
 use tmav_scenario::{Recording, Scenario, Summary, run_with};
 
 fn load(name: &str) -> Scenario {
@@ -93,6 +93,36 @@ fn heavy_tether_laws_make_the_lumped_tether_help() {
     assert_eq!(t.slack_time_after_taut, 0.0, "slack after the first taut instant");
     let limit = 3.0 * setpoint(&scenario);
     assert!(t.max_tension < limit, "peak tension {} N >= {limit} N", t.max_tension);
+}
+
+/// The tension claims of the heavy-tether laws are not a property of the paper's disturbance
+/// phase: at 120 and 240 degrees (240 is the worst of the 36 phases of
+/// `fixtures/sweeps/tethered-aware-lumped-phase.json`, 13.7 N) the tether is never slack after
+/// the first taut instant and the peak stays under `3 T*`, with the hover error below free
+/// flight's at the same phase.
+#[test]
+fn heavy_tether_claims_hold_at_other_disturbance_phases() {
+    let at_phase = |name: &str, phase_deg: f64| {
+        let mut spec = load(name).spec;
+        match &mut spec.disturbance {
+            DisturbanceSpec::Sinusoidal(sinusoid) => sinusoid.phase_deg = phase_deg,
+            DisturbanceSpec::None => panic!("{name} has the paper's disturbance"),
+        }
+        summary(&Scenario::from_spec(spec).expect("valid"))
+    };
+    let limit = 3.0 * setpoint(&load("tethered-aware-lumped"));
+    for phase in [120.0, 240.0] {
+        let t = at_phase("tethered-aware-lumped", phase);
+        let f = at_phase("free-aware-shaped", phase);
+        assert!(
+            t.rms_error_hover < f.rms_error_hover,
+            "{phase}: {} vs {}",
+            t.rms_error_hover,
+            f.rms_error_hover
+        );
+        assert_eq!(t.slack_time_after_taut, 0.0, "{phase}: slack after the first taut instant");
+        assert!(t.max_tension < limit, "{phase}: peak tension {} N >= {limit} N", t.max_tension);
+    }
 }
 
 /// Compensating the measured tether force vector while the winch holds a constant tension
