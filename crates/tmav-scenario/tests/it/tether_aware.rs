@@ -28,6 +28,23 @@ fn setpoint(scenario: &Scenario) -> f64 {
     }
 }
 
+/// The tethered run `t` holds the hover windows better than the free run `f`: over all of
+/// them, and over those after the disturbance starts.
+fn assert_hovers_better(t: &Summary, f: &Summary, label: &str) {
+    assert!(
+        t.rms_error_hover < f.rms_error_hover,
+        "{label}: {} vs {}",
+        t.rms_error_hover,
+        f.rms_error_hover
+    );
+    let (t_after, f_after) =
+        (t.rms_error_hover_after_disturbance, f.rms_error_hover_after_disturbance);
+    assert!(
+        t_after.zip(f_after).is_some_and(|(t, f)| t < f),
+        "{label}: {t_after:?} vs {f_after:?}"
+    );
+}
+
 /// Each tether-aware fixture against its free-flight counterpart (same position law, same
 /// attitude mode): lower hover-window RMS error (over all windows, and over those after the
 /// disturbance starts), a taut tether from its first taut instant to the end, and peak
@@ -43,19 +60,7 @@ fn tether_aware_laws_make_the_tether_help() {
     ] {
         let tethered_scenario = load(tethered);
         let t = summary(&tethered_scenario);
-        let f = summary(&load(free));
-        assert!(
-            t.rms_error_hover < f.rms_error_hover,
-            "{tethered} {} vs {free} {}",
-            t.rms_error_hover,
-            f.rms_error_hover
-        );
-        let (t_after, f_after) =
-            (t.rms_error_hover_after_disturbance, f.rms_error_hover_after_disturbance);
-        assert!(
-            t_after.zip(f_after).is_some_and(|(t, f)| t < f),
-            "{tethered}: {t_after:?} vs {f_after:?}"
-        );
+        assert_hovers_better(&t, &summary(&load(free)), &format!("{tethered} vs {free}"));
         assert!(t.rms_error_hover < paper_free.rms_error_hover, "{tethered} vs paper-free");
         assert!(t.first_taut_time.is_some(), "{tethered}: the tether never became taut");
         assert_eq!(t.slack_time_after_taut, 0.0, "{tethered}: slack after taut");
@@ -75,19 +80,7 @@ fn heavy_tether_laws_make_the_lumped_tether_help() {
     let scenario = load("tethered-aware-lumped");
     let t = summary(&scenario);
     for free in ["free-aware", "free-aware-shaped"] {
-        let f = summary(&load(free));
-        assert!(
-            t.rms_error_hover < f.rms_error_hover,
-            "{free}: {} vs {}",
-            t.rms_error_hover,
-            f.rms_error_hover
-        );
-        let (t_after, f_after) =
-            (t.rms_error_hover_after_disturbance, f.rms_error_hover_after_disturbance);
-        assert!(
-            t_after.zip(f_after).is_some_and(|(t, f)| t < f),
-            "{free}: {t_after:?} vs {f_after:?}"
-        );
+        assert_hovers_better(&t, &summary(&load(free)), free);
     }
     assert!(t.first_taut_time.is_some_and(|time| time < 0.1), "{:?}", t.first_taut_time);
     assert_eq!(t.slack_time_after_taut, 0.0, "slack after the first taut instant");
