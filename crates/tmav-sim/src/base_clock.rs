@@ -34,7 +34,7 @@ impl BaseClock {
     }
 
     /// `base.point_at(t, offset)`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn point_at(&self, base: &BaseMotion, t: f64, offset: DVec3) -> PointMotion {
         if base.is_fixed() {
             PointMotion::at_rest(offset)

@@ -387,7 +387,8 @@ impl Plant {
         winch_speed: f64,
     ) -> Result<AppliedCommand, (&'static str, Option<f64>, String)> {
         let config = &self.config;
-        let Some(flight) = command.flight else {
+        // Borrowed: a flight command is large (rotor thrusts inline) and this runs every step.
+        let Some(flight) = &command.flight else {
             return Err((
                 "flight",
                 None,
@@ -418,18 +419,18 @@ impl Plant {
             (AttitudeModel::RigidBody, _) if config.rotors.is_some() => {
                 return Err(("flight", None, "the vehicle has rotors: the plant takes one thrust per rotor (rotor_thrusts); the built-in allocation makes them from a thrust and torque".into()));
             }
-            (AttitudeModel::Ideal, FlightCommand::ThrustNormal { normal, .. }) => {
+            (AttitudeModel::Ideal, &FlightCommand::ThrustNormal { normal, .. }) => {
                 unit(["normal.x", "normal.y", "normal.z"], normal)?;
                 applied.normal = normal;
                 applied.attitude =
                     tmav_attitude::attitude_from_normal(normal) * self.thrust_axis_to_z;
             }
-            (AttitudeModel::Ideal, FlightCommand::ThrustAttitude { attitude, .. }) => {
+            (AttitudeModel::Ideal, &FlightCommand::ThrustAttitude { attitude, .. }) => {
                 unit_quaternion(attitude)?;
                 applied.normal = attitude * config.body.thrust_axis_body();
                 applied.attitude = attitude;
             }
-            (AttitudeModel::RigidBody, FlightCommand::ThrustTorque { torque_body, .. }) => {
+            (AttitudeModel::RigidBody, &FlightCommand::ThrustTorque { torque_body, .. }) => {
                 for (name, value) in [
                     ("torque_body.x", torque_body.x),
                     ("torque_body.y", torque_body.y),

@@ -260,7 +260,12 @@ impl<P: Controller> Simulation<P> {
     fn instant(&mut self, is_last: bool) -> Result<Target, RunError> {
         let t = self.plant.time();
         let target = self.config.reference.target(t, &self.config.plant.base);
-        let command = self.command(&target)?;
+        // The laws' command is built in place: through a `Result` it would be copied whole.
+        let command = if self.program.is_none() {
+            self.laws.command(self.plant.observation(), &target)
+        } else {
+            self.command(&target)?
+        };
         let applied = self.plant.apply(&command)?;
         self.recorder.record(&self.plant, &command, &applied, target.position, is_last);
         Ok(target)
