@@ -140,10 +140,18 @@ impl RigidBodyState {
     /// Whether every component is finite.
     #[must_use]
     pub fn is_finite(&self) -> bool {
-        self.position.is_finite()
-            && self.velocity.is_finite()
-            && self.attitude.is_finite()
-            && self.rate_body.is_finite()
+        // A sum is finite only if every term is (an infinity or a NaN carries through it), so
+        // one test covers the thirteen components at every step; a sum of finite terms that
+        // overflows goes to the exact test.
+        let sum = self.position.element_sum()
+            + self.velocity.element_sum()
+            + (self.attitude.x + self.attitude.y + self.attitude.z + self.attitude.w)
+            + self.rate_body.element_sum();
+        sum.is_finite()
+            || (self.position.is_finite()
+                && self.velocity.is_finite()
+                && self.attitude.is_finite()
+                && self.rate_body.is_finite())
     }
 
     /// The name and value of the first non-finite component, for divergence reports.

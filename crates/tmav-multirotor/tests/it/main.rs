@@ -4,6 +4,7 @@
 //! effectiveness matrix, the layouts of D16 by hand, the motor of D17 against its closed form
 //! and RK4, the refusals, and the paper's airframe (D18).
 
+mod finiteness;
 mod ground;
 mod layouts;
 mod motors;
