@@ -1,6 +1,7 @@
 //! The controller interface in Python: what a Python controller is given (`Observation`,
-//! `TetherObservation`, `BaseObservation`, `Target`) and what it returns (`ThrustNormal`, `ThrustAttitude`,
-//! `ThrustTorque`, `Winch`), mirrors of `tmav_control`'s types.
+//! `TetherObservation`, `RotorsObservation`, `BaseObservation`, `Target`) and what it returns
+//! (`ThrustNormal`, `ThrustAttitude`, `ThrustTorque`, `RotorThrusts`, `Winch`), mirrors of
+//! `tmav_control`'s types.
 //!
 //! Vectors are tuples of floats, built when read (a controller pays only for what it reads);
 //! quaternions are `(x, y, z, w)` (scalar last, as glam and SciPy's `Rotation.from_quat`), body
@@ -9,7 +10,8 @@
 use glam::{DQuat, DVec3};
 use pyo3::prelude::*;
 use tmav_control::{
-    BaseObservation, Command, FlightCommand, Observation, Setpoints, Target, TetherObservation,
+    BaseObservation, Command, FlightCommand, MAX_ROTORS, Observation, RotorsObservation, Setpoints,
+    Target, TetherObservation,
 };
 
 type Vector = (f64, f64, f64);
@@ -74,6 +76,13 @@ impl PyObservation {
         self.observation.tether.map(|tether| PyTetherObservation { tether })
     }
 
+    /// The rotors as the controllers may know them (speeds, known health); `None` without an
+    /// airframe (`vehicle.rotors` none).
+    #[getter]
+    fn rotors(&self) -> Option<PyRotorsObservation> {
+        self.observation.rotors.map(|rotors| PyRotorsObservation { rotors })
+    }
+
     /// The base the winch stands on (a truck, a ship); `None` when it is fixed.
     #[getter]
     fn base(&self) -> Option<PyBaseObservation> {
@@ -84,12 +93,57 @@ impl PyObservation {
         let o = &self.observation;
         let elided = |present: bool| if present { "..." } else { "None" };
         format!(
-            "Observation(time={}, position={:?}, velocity={:?}, tether={}, base={})",
+            "Observation(time={}, position={:?}, velocity={:?}, tether={}, rotors={}, base={})",
             o.time,
             self.position(),
             self.velocity(),
             elided(o.tether.is_some()),
+            elided(o.rotors.is_some()),
             elided(o.base.is_some())
+        )
+    }
+}
+
+/// The rotors as the controllers may know them, in the airframe's order (rotor 1 first): the
+/// speeds (the ESCs' telemetry) and the health the fault detection reports (a failure shows
+/// only after its detection delay).
+#[pyclass(name = "RotorsObservation", module = "tmav", frozen)]
+pub(crate) struct PyRotorsObservation {
+    rotors: RotorsObservation,
+}
+
+#[pymethods]
+impl PyRotorsObservation {
+    /// Number of rotors.
+    #[getter]
+    fn count(&self) -> usize {
+        self.rotors.count
+    }
+
+    /// Rotor speeds, rad/s (thrust is `thrust_coefficient * speed**2`).
+    #[getter]
+    fn speeds(&self) -> Vec<f64> {
+        self.rotors.speeds().to_vec()
+    }
+
+    /// Each rotor's known effectiveness in `[0, 1]` (1 healthy, 0 off).
+    #[getter]
+    fn effectiveness(&self) -> Vec<f64> {
+        self.rotors.effectiveness().to_vec()
+    }
+
+    /// Whether each rotor is known to be stuck at its speed.
+    #[getter]
+    fn stuck(&self) -> Vec<bool> {
+        self.rotors.stuck[..self.rotors.count].to_vec()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "RotorsObservation(count={}, speeds={:?}, effectiveness={:?})",
+            self.rotors.count,
+            self.speeds(),
+            self.effectiveness()
         )
     }
 }
@@ -341,6 +395,42 @@ impl ThrustTorque {
     }
 }
 
+/// One thrust per rotor (N, in the airframe's order, rotor 1 first), for a controller that
+/// flies the rotors itself (`attitude_control` external with an airframe): each becomes a motor
+/// speed command within the rotor's limits, and the motors follow with their lag.
+/// `reel_in_speed` as for `ThrustNormal`.
+#[pyclass(name = "RotorThrusts", module = "tmav", frozen)]
+pub(crate) struct RotorThrusts {
+    thrusts: Vec<f64>,
+    #[pyo3(get)]
+    reel_in_speed: Option<f64>,
+}
+
+#[pymethods]
+impl RotorThrusts {
+    #[new]
+    #[pyo3(signature = (thrusts, reel_in_speed = None))]
+    fn new(thrusts: Vec<f64>, reel_in_speed: Option<f64>) -> PyResult<Self> {
+        if thrusts.len() > MAX_ROTORS {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "RotorThrusts: at most {MAX_ROTORS} rotors, got {} thrusts",
+                thrusts.len()
+            )));
+        }
+        Ok(Self { thrusts, reel_in_speed })
+    }
+
+    /// The thrusts, N.
+    #[getter]
+    fn thrusts(&self) -> Vec<f64> {
+        self.thrusts.clone()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("RotorThrusts(thrusts={:?}, reel_in_speed={:?})", self.thrusts, self.reel_in_speed)
+    }
+}
+
 /// A winch command alone (the reel-in speed, m/s), for a controller that drives only the
 /// winch (`tether.tension_control` external, the flight left to built-in laws).
 #[pyclass(name = "Winch", module = "tmav", frozen)]
@@ -385,11 +475,19 @@ pub(crate) fn command_of(returned: &Bound<'_, PyAny>) -> PyResult<Command> {
         };
         return Ok(with_reel(flight, c.reel_in_speed, Setpoints::default()));
     }
+    if let Ok(c) = returned.cast::<RotorThrusts>() {
+        let c = c.get();
+        // At most MAX_ROTORS, as `RotorThrusts::new` checked.
+        let thrusts = tmav_control::RotorThrusts::new(&c.thrusts)
+            .ok_or_else(|| pyo3::exceptions::PyValueError::new_err("too many rotor thrusts"))?;
+        let flight = FlightCommand::RotorThrusts(thrusts);
+        return Ok(with_reel(flight, c.reel_in_speed, Setpoints::default()));
+    }
     if let Ok(c) = returned.cast::<Winch>() {
         return Ok(Command::winch(c.get().reel_in_speed));
     }
     Err(pyo3::exceptions::PyTypeError::new_err(format!(
-        "must return tmav.ThrustNormal, tmav.ThrustAttitude, tmav.ThrustTorque or tmav.Winch, got {}",
+        "must return tmav.ThrustNormal, tmav.ThrustAttitude, tmav.ThrustTorque, tmav.RotorThrusts or tmav.Winch, got {}",
         returned.get_type().name().map_or_else(|_| "?".to_owned(), |n| n.to_string())
     )))
 }

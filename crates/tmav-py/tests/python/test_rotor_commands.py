@@ -1,0 +1,156 @@
+"""A Python controller flies the rotors one by one (``tmav.RotorThrusts``) and reads them
+(``observation.rotors``), on the octocopter of ``paper-free-octocopter`` with its position and
+attitude control external.
+
+The checks are independent of the simulator's own laws: a hover at ``m g / 8`` a rotor must
+stay put; a step to ``1.1 m g / 8`` a rotor must climb as the closed form of D17's first-order
+motor (speed ``w_c - (w_c - w_0) exp(-t / tau_up)``, thrust ``k w**2``) integrated twice; the
+observed speeds must give the recorded thrusts through ``k w**2``; a rotor failure must show in
+the observed effectiveness after its detection delay.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+import tmav
+from conftest import FIXTURES
+
+
+def rotor_scenario():
+    """``paper-free-octocopter`` with the rotors flown by the program, at hover speed at t = 0."""
+    document = tmav.Scenario.from_file(FIXTURES / "paper-free-octocopter.json").to_dict()
+    document["position_control"] = {"kind": "external"}
+    document["attitude_control"] = {"kind": "external"}
+    document["vehicle"]["rotors"]["initial_speed"] = "hover"
+    document["simulation"]["duration"] = 2.0
+    return tmav.Scenario.from_dict(document)
+
+
+def vehicle_constants(scenario):
+    document = scenario.to_dict()
+    rotor = document["vehicle"]["rotors"]["rotor"]
+    return (
+        document["vehicle"]["mass"],
+        document["environment"]["gravity"],
+        rotor["thrust_coefficient"],
+        rotor["time_constant_up"],
+    )
+
+
+def constant_thrusts(thrust):
+    return lambda observation, target: tmav.RotorThrusts([thrust] * 8)
+
+
+def test_eight_equal_thrusts_of_m_g_over_8_hold_the_hover():
+    """Tolerance 1e-9 m over 2 s: the thrusts sum to ``m g`` up to rounding (1e-15 N), which
+    moves the vehicle by 1e-14 m; any real imbalance (a wrong rotor order, a lost command)
+    moves it by metres."""
+    scenario = rotor_scenario()
+    mass, gravity, _, _ = vehicle_constants(scenario)
+    hover = mass * gravity / 8.0
+    result = tmav.Simulation(scenario, controller=constant_thrusts(hover)).run()
+    for axis in ("x", "y", "z"):
+        assert np.max(np.abs(result[axis])) < 1e-9, axis
+    for k in range(1, 9):
+        assert np.all(result[f"rotor_{k}_command"] == hover)
+        np.testing.assert_allclose(result[f"rotor_{k}_thrust"], hover, rtol=1e-12, atol=0)
+
+
+def climb_closed_form(t, mass, gravity, k, tau, w0, wc):
+    """Height of a body lifted by eight rotors whose speed follows ``w_c - d exp(-t/tau)``,
+    ``d = w_c - w_0``, from rest at z = 0: ``z'' = 8 k w**2 / m - g`` integrated twice."""
+    d = wc - w0
+    e1 = tau * (t - tau * (1.0 - np.exp(-t / tau)))
+    e2 = (tau / 2.0) * (t - (tau / 2.0) * (1.0 - np.exp(-2.0 * t / tau)))
+    lift = wc**2 * t**2 / 2.0 - 2.0 * wc * d * e1 + d**2 * e2
+    return 8.0 * k / mass * lift - gravity * t**2 / 2.0
+
+
+def test_a_step_in_the_rotor_thrusts_climbs_as_the_first_order_motors_closed_form():
+    """Tolerance 1e-7 m over 2 s (the climb reaches 1.9 m): RK4 at 2 ms integrates the motors'
+    exponential forcing (time constant 20 ms) with an error measured at 1.2e-9 m; a wrong lag
+    (the down constant of 40 ms, or none) misses by 4 cm."""
+    scenario = rotor_scenario()
+    mass, gravity, k, tau = vehicle_constants(scenario)
+    hover = mass * gravity / 8.0
+    result = tmav.Simulation(scenario, controller=constant_thrusts(1.1 * hover)).run()
+    t = result["t"]
+    expected = climb_closed_form(t, mass, gravity, k, tau, math.sqrt(hover / k), math.sqrt(1.1 * hover / k))
+    assert expected[-1] > 1.5
+    assert np.max(np.abs(result["z"] - expected)) < 1e-7
+    assert np.max(np.abs(result["x"])) < 1e-9 and np.max(np.abs(result["y"])) < 1e-9
+
+
+def test_the_observed_rotor_speeds_give_the_recorded_thrusts():
+    """Each observed speed squared times the thrust coefficient is the rotor's recorded thrust
+    at the same instant, to 1e-12 relative (rounding of the square); thrusts that differ by
+    rotor (a roll command) keep the airframe's order."""
+    scenario = rotor_scenario()
+    mass, gravity, k, _ = vehicle_constants(scenario)
+    hover = mass * gravity / 8.0
+    seen = []
+
+    def uneven(observation, target):
+        rotors = observation.rotors
+        assert isinstance(rotors, tmav.RotorsObservation) and rotors.count == 8
+        seen.append((observation.time, rotors.speeds))
+        return tmav.RotorThrusts([hover * (1.0 + 0.01 * i) for i in range(8)])
+
+    simulation = tmav.Simulation(scenario.with_values({"simulation.duration": 0.2}), controller=uneven)
+    result = simulation.run()
+    by_time = {round(time, 9): speeds for time, speeds in seen}
+    for row, time in enumerate(result["t"]):
+        speeds = by_time[round(float(time), 9)]
+        for i, speed in enumerate(speeds):
+            assert k * speed**2 == pytest.approx(result[f"rotor_{i + 1}_thrust"][row], rel=1e-12, abs=0)
+    assert seen[-1][1][7] > seen[-1][1][0]
+
+
+def test_a_failed_rotor_shows_in_the_observation_after_its_detection_delay():
+    """``hover-free-octocopter-rotor-fail`` fails rotor 1 (effectiveness 0, detected 0.1 s
+    later); moved to t = 0.5 s: the observation reports rotor 1 healthy before 0.6 s and off
+    after it, the others healthy throughout. Exact values: the detection is a switch (the
+    instant at 0.6 s itself is left out: whether 300 steps of 2 ms reach 0.5 + 0.1 is rounding)."""
+    document = tmav.Scenario.from_file(FIXTURES / "hover-free-octocopter-rotor-fail.json").to_dict()
+    document["position_control"] = {"kind": "external"}
+    document["attitude_control"] = {"kind": "external"}
+    document["simulation"]["duration"] = 1.0
+    document["vehicle"]["rotors"]["failures"][0]["time"] = 0.5
+    scenario = tmav.Scenario.from_dict(document)
+    mass, gravity, _, _ = vehicle_constants(scenario)
+    seen = []
+
+    def watch(observation, target):
+        seen.append((observation.time, observation.rotors.effectiveness))
+        return tmav.RotorThrusts([mass * gravity / 8.0] * 8)
+
+    tmav.Simulation(scenario, controller=watch).run()
+    for time, effectiveness in seen:
+        if abs(time - 0.6) > 1e-9:
+            assert effectiveness[0] == (0.0 if time > 0.6 else 1.0), time
+        assert effectiveness[1:] == [1.0] * 7, time
+    assert any(time > 0.6 for time, _ in seen)
+
+
+def test_rotor_commands_that_do_not_fit_are_refused_with_the_reason():
+    scenario = rotor_scenario()
+    four = tmav.Simulation(scenario, controller=lambda o, t: tmav.RotorThrusts([5.0] * 4))
+    with pytest.raises(tmav.SimulationError, match="8"):
+        four.run()
+    with pytest.raises(ValueError, match="at most"):
+        tmav.RotorThrusts([1.0] * 100)
+    # Without an airframe there are no rotors to observe or to command.
+    free = tmav.Scenario.from_file(FIXTURES / "paper-free.json").to_dict()
+    free["position_control"] = {"kind": "external"}
+    seen = []
+
+    def rotors_on_a_plain_vehicle(observation, target):
+        seen.append(observation.rotors)
+        return tmav.RotorThrusts([2.6] * 8)
+
+    plain = tmav.Simulation(tmav.Scenario.from_dict(free), controller=rotors_on_a_plain_vehicle)
+    with pytest.raises(tmav.SimulationError):
+        plain.run()
+    assert seen == [None]
