@@ -33,6 +33,9 @@ pub struct LumpedState {
     pub(crate) velocities: Vec<DVec3>,
     /// Accelerations, a state of the generalised-alpha scheme.
     pub(crate) accelerations: Vec<DVec3>,
+    /// The accelerations one step earlier, at the start of the last step (the predictor's: see
+    /// `docs/lumped-tether.md`, "Newton passes"); the current ones before any step.
+    pub(crate) earlier_accelerations: Vec<DVec3>,
     /// Inner strain `x1 / l` of the `ka || da` part of each segment (length-independent, so the
     /// bottom segment keeps it while the winch changes its length).
     pub(crate) inner_strain: Vec<f64>,
@@ -234,6 +237,7 @@ impl LumpedState {
             }
         }
         Ok(Self {
+            earlier_accelerations: accelerations.clone(),
             accelerations,
             positions,
             velocities,

@@ -109,6 +109,7 @@ pub fn settle(
         state.positions[i] = x[i];
         state.velocities[i] = DVec3::ZERO;
         state.accelerations[i] = DVec3::ZERO;
+        state.earlier_accelerations[i] = DVec3::ZERO;
         if x[i].z <= 0.0 {
             state.contact[i] = Contact::Ground;
             state.normal_force[i] = -forces[i].z.min(0.0);

@@ -294,6 +294,7 @@ fn solve_step(
         positions,
         velocities,
         accelerations,
+        earlier_accelerations,
         inner_strain,
         tension,
         contact,
@@ -351,13 +352,16 @@ fn solve_step(
         max_iterations: config.integration.max_iterations,
     };
 
-    // Predictor: constant acceleration (the passes put contact nodes on the ground).
+    // Predictor: the acceleration over the step is the one a step earlier (exact for a
+    // constant acceleration and for an oscillation at the step's Nyquist frequency, which the
+    // winch's chatter and the scheme's damping of the unresolved modes both produce; the
+    // passes put contact nodes on the ground).
     s.delta.clear();
     s.delta.resize(n + 1, DVec3::ZERO);
     s.delta[n] = top.position - positions[n];
     s.delta[0] = anchor.position - positions[0];
     for i in 1..n {
-        s.delta[i] = h * velocities[i] + 0.5 * h * h * accelerations[i];
+        s.delta[i] = h * velocities[i] + 0.5 * h * h * earlier_accelerations[i];
     }
     let (passes, converged) = step.solve(s);
     *last_iterations = passes;
@@ -486,6 +490,8 @@ fn commit(state: &mut LumpedState) {
     let s = &mut state.scratch;
     std::mem::swap(&mut state.positions, &mut s.positions);
     std::mem::swap(&mut state.velocities, &mut s.velocities);
+    // The accelerations at the start of this step become the earlier ones.
+    std::mem::swap(&mut state.earlier_accelerations, &mut state.accelerations);
     std::mem::swap(&mut state.accelerations, &mut s.accelerations);
     std::mem::swap(&mut state.inner_strain, &mut s.inner_strain);
     std::mem::swap(&mut state.tension, &mut s.tension);

@@ -93,10 +93,12 @@ fn split_bottom(params: &LumpedParams, state: &mut LumpedState) {
     let material = material_velocity_at_winch(state);
     let velocity = material + (state.velocities[1] - material) * fraction;
     let acceleration = state.accelerations[1] * fraction;
+    let earlier_acceleration = state.earlier_accelerations[1] * fraction;
     let contact = if position.z <= 0.0 { Contact::Ground } else { Contact::Free };
     state.positions.insert(1, position);
     state.velocities.insert(1, velocity);
     state.accelerations.insert(1, acceleration);
+    state.earlier_accelerations.insert(1, earlier_acceleration);
     state.contact.insert(1, contact);
     state.normal_force.insert(1, state.normal_force[1] * fraction);
     state.inner_strain.insert(0, state.inner_strain[0]);
@@ -140,12 +142,15 @@ fn merge_bottom(params: &LumpedParams, state: &mut LumpedState) {
         state.velocities[2] = (mass_2 * state.velocities[2] + mass_1 * state.velocities[1]
             - 0.5 * mu * l0 * material)
             / mass_2_after;
-        state.accelerations[2] =
-            (mass_2 * state.accelerations[2] + mass_1 * state.accelerations[1]) / mass_2_after;
+        for accelerations in [&mut state.accelerations, &mut state.earlier_accelerations] {
+            accelerations[2] =
+                (mass_2 * accelerations[2] + mass_1 * accelerations[1]) / mass_2_after;
+        }
     }
     state.positions.remove(1);
     state.velocities.remove(1);
     state.accelerations.remove(1);
+    state.earlier_accelerations.remove(1);
     state.contact.remove(1);
     state.normal_force.remove(1);
     state.inner_strain.remove(0);
