@@ -15,10 +15,9 @@
 
 use glam::{DMat3, DVec3};
 
-use super::LumpedParams;
 use super::row_system::{Row, RowSystem};
 use super::state::Contact;
-use super::step::{AirVelocity, FRICTION_SLIP_SPEED, SegmentLaw, outer, segment_drag};
+use super::step::{AirVelocity, FRICTION_SLIP_SPEED, SegmentLaw, outer};
 
 /// Newton passes taken as full steps before backtracking guards against cycling.
 const FULL_NEWTON_PASSES: usize = 3;
@@ -40,8 +39,6 @@ struct SegmentModel {
     linearised_change: DVec3,
     /// `force - stiffness linearised_change`: the model's constant part, N.
     known: DVec3,
-    /// `B`: the end-of-step tension is `K_eps strain - B` when taut, N.
-    history: f64,
 }
 
 impl Default for SegmentModel {
@@ -51,7 +48,6 @@ impl Default for SegmentModel {
             stiffness: DMat3::ZERO,
             linearised_change: DVec3::ZERO,
             known: DVec3::ZERO,
-            history: 0.0,
         }
     }
 }
@@ -84,7 +80,8 @@ pub(crate) struct Scratch {
     pub(super) delta: Vec<DVec3>,
     pub(super) mass: Vec<f64>,
     models: Vec<SegmentModel>,
-    pub(super) histories: Vec<f64>,
+    /// Each segment's force law over the step.
+    pub(super) laws: Vec<SegmentLaw>,
     pub(super) start_direction: Vec<DVec3>,
     pub(super) start_length: Vec<f64>,
     fixed: Vec<FixedRow>,
@@ -114,7 +111,6 @@ pub(crate) struct Scratch {
 
 /// Everything that stays fixed during one step.
 pub(super) struct Step<'a> {
-    pub(super) params: &'a LumpedParams,
     pub(super) positions: &'a [DVec3],
     pub(super) velocities: &'a [DVec3],
     pub(super) accelerations: &'a [DVec3],
@@ -130,7 +126,11 @@ pub(super) struct Step<'a> {
     pub(super) inertia: f64,
     /// `(1 - alpha_f) gamma / (beta h)`: alpha-point velocity per unit displacement, 1/s.
     pub(super) velocity_gain: f64,
-    pub(super) k_eps: f64,
+    /// `1 / (beta h^2)`: end-of-step acceleration per unit displacement, 1/s^2.
+    pub(super) newmark_scale: f64,
+    /// The drag's normal and tangential coefficients per unit length of segment,
+    /// `rho Cn d / 2` and `rho Ct pi d / 2`, kg/m^2.
+    pub(super) drag_per_length: (f64, f64),
     pub(super) bottom_length: f64,
     pub(super) nominal_length: f64,
     pub(super) gravity: DVec3,
@@ -154,7 +154,7 @@ impl Step<'_> {
     pub(super) fn newmark(&self, i: usize, d: DVec3) -> (DVec3, DVec3) {
         let (h, beta) = (self.h, self.beta);
         let (v, a) = (self.velocities[i], self.accelerations[i]);
-        let a_new = (d - h * v - h * h * (0.5 - beta) * a) / (beta * h * h);
+        let a_new = (d - h * v - h * h * (0.5 - beta) * a) * self.newmark_scale;
         (v + h * ((1.0 - self.gamma) * a + self.gamma * a_new), a_new)
     }
 
@@ -170,19 +170,6 @@ impl Step<'_> {
         }
     }
 
-    #[inline(always)]
-    fn law(&self, s: &Scratch, j: usize) -> SegmentLaw {
-        SegmentLaw {
-            start: self.positions[j + 1] - self.positions[j],
-            start_length: s.start_length[j],
-            start_tension: self.tension[j],
-            length: self.length_new(j),
-            history: s.histories[j],
-            k_eps: self.k_eps,
-            af: self.alpha_f,
-        }
-    }
-
     /// Runs the passes from the predictor in `s.delta`; leaves the accepted (or last) iterate
     /// in `s.delta` and returns the number of passes and whether the step converged.
     pub(super) fn solve(&self, s: &mut Scratch) -> (usize, bool) {
@@ -193,7 +180,7 @@ impl Step<'_> {
         self.prepare(s);
         self.project(s);
         self.fix_rows(s);
-        self.relinearise_all(s);
+        self.relinearise_all(s, false);
         let mut passes = 0;
         while passes < self.max_iterations {
             passes += 1;
@@ -224,9 +211,7 @@ impl Step<'_> {
         s.system.resize(n - 1);
         s.unconstrained.resize(n - 1, Row::default());
         s.models.clear();
-        s.models.extend(
-            s.histories.iter().map(|&history| SegmentModel { history, ..SegmentModel::default() }),
-        );
+        s.models.resize(n, SegmentModel::default());
         s.flips.clear();
         s.flips.resize(n + 1, 0);
         s.stale.clear();
@@ -258,13 +243,14 @@ impl Step<'_> {
     fn fix_rows(&self, s: &mut Scratch) {
         let n = self.n;
         let (am, beta, h) = (self.alpha_m, self.beta, self.h);
+        let velocity_scale = (1.0 - am) / (beta * h);
+        let acceleration_scale = (1.0 - am) * (0.5 - beta) / beta - am;
         s.fixed.clear();
         s.fixed.push(FixedRow { diagonal: DMat3::ZERO, rhs: DVec3::ZERO });
         for i in 1..n {
             let mi = s.mass[i];
             let (v, a) = (self.velocities[i], self.accelerations[i]);
-            let rhs = mi * ((1.0 - am) * (v / (beta * h) + (0.5 - beta) / beta * a) - am * a)
-                + mi * self.gravity;
+            let rhs = mi * (velocity_scale * v + acceleration_scale * a + self.gravity);
             let diagonal = DMat3::from_diagonal(DVec3::splat(self.inertia * mi));
             s.fixed.push(FixedRow { diagonal, rhs });
         }
@@ -274,36 +260,81 @@ impl Step<'_> {
             return;
         }
         s.node_velocity.clear();
-        s.node_velocity.extend((0..=n).map(|i| self.velocity_alpha(i, s.delta[i])));
+        for i in 0..=n {
+            s.node_velocity.push(self.velocity_alpha(i, s.delta[i]));
+        }
+        let scale = 0.25 * self.velocity_gain;
         for j in 0..n {
             let (a, b) = (j, j + 1);
             let relative = 0.5 * (s.node_velocity[a] + s.node_velocity[b]) - self.air.segment(j);
-            let (force, jacobian) =
-                segment_drag(self.params, s.start_direction[j], s.start_length[j], relative);
-            let block = jacobian * (0.25 * self.velocity_gain);
+            let (force, block) =
+                self.linearised_drag(s.start_direction[j], s.start_length[j], relative, scale);
             // Half the drag on each end node, `F0 - J (relative - relative_0)`, moved to the
             // unknowns: `0.5 F0 + block (d_a0 + d_b0)` stays on the right (free nodes only).
+            let (a_free, b_free) = (a >= 1, b < n);
             let mut displaced = DVec3::ZERO;
-            for node in [a, b] {
-                if node >= 1 && node < n {
-                    displaced += s.delta[node];
-                }
+            if a_free {
+                displaced += s.delta[a];
+            }
+            if b_free {
+                displaced += s.delta[b];
             }
             let rhs = 0.5 * force + block * displaced;
-            for node in [a, b] {
-                if node >= 1 && node < n {
-                    s.fixed[node].diagonal += block;
-                    s.fixed[node].rhs += rhs;
-                }
+            if a_free {
+                s.fixed[a].diagonal += block;
+                s.fixed[a].rhs += rhs;
+            }
+            if b_free {
+                s.fixed[b].diagonal += block;
+                s.fixed[b].rhs += rhs;
             }
             s.drag_block[j] = block;
         }
     }
 
+    /// The drag of a segment (direction, stretched length) moving at `relative` to the air, and
+    /// `scale` times its Jacobian in `relative` (negated), as `segment_drag` but built from its
+    /// three symmetric terms: `J = p I + (2 c_t |u_t| - p) t t^T + (c_n / |u_n|) u_n u_n^T`,
+    /// `p = c_n |u_n|`.
+    #[inline]
+    fn linearised_drag(
+        &self,
+        direction: DVec3,
+        length: f64,
+        relative: DVec3,
+        scale: f64,
+    ) -> (DVec3, DMat3) {
+        let (normal_coefficient, tangential_coefficient) =
+            (self.drag_per_length.0 * length, self.drag_per_length.1 * length);
+        let along = relative.dot(direction);
+        let normal = relative - along * direction;
+        let normal_speed = normal.length();
+        let along_speed = along.abs();
+        let force = -(normal_coefficient * normal_speed) * normal
+            - (tangential_coefficient * along_speed * along) * direction;
+        let isotropic = scale * normal_coefficient * normal_speed;
+        let axial = scale * 2.0 * tangential_coefficient * along_speed - isotropic;
+        let transverse =
+            if normal_speed > 1e-12 { scale * normal_coefficient / normal_speed } else { 0.0 };
+        let (t, u) = (direction * axial, normal * transverse);
+        let (xy, xz, yz) = (
+            t.x * direction.y + u.x * normal.y,
+            t.x * direction.z + u.x * normal.z,
+            t.y * direction.z + u.y * normal.z,
+        );
+        let block = DMat3::from_cols(
+            DVec3::new(isotropic + t.x * direction.x + u.x * normal.x, xy, xz),
+            DVec3::new(xy, isotropic + t.y * direction.y + u.y * normal.y, yz),
+            DVec3::new(xz, yz, isotropic + t.z * direction.z + u.z * normal.z),
+        );
+        (force, block)
+    }
+
     /// Linearises segment `j` at the iterate `s.delta`.
     fn linearise(&self, s: &mut Scratch, j: usize) {
         let change = s.delta[j + 1] - s.delta[j];
-        let (force, stiffness) = self.law(s, j).force_and_jacobian(change, s.taut_hint[j]);
+        let (force, stiffness) =
+            s.laws[j].force_and_jacobian(change, 1.0 - self.alpha_f, s.taut_hint[j]);
         let model = &mut s.models[j];
         model.force = force;
         model.stiffness = stiffness;
@@ -311,14 +342,16 @@ impl Step<'_> {
         model.known = force - stiffness * change;
     }
 
-    /// Every segment and row anew at `s.delta`, eliminated from the top.
-    fn relinearise_all(&self, s: &mut Scratch) {
+    /// Every segment and row anew at `s.delta`, eliminated from the top; with
+    /// `keep_unconstrained`, every row is kept without the ground's constraints too (for the
+    /// residual).
+    fn relinearise_all(&self, s: &mut Scratch, keep_unconstrained: bool) {
         let n = self.n;
         for j in 0..n {
             self.linearise(s, j);
         }
         for i in 1..n {
-            self.build_row(s, i, true);
+            self.build_row(s, i, keep_unconstrained);
         }
         s.system.eliminate_from(n - 2);
     }
@@ -464,7 +497,7 @@ impl Step<'_> {
     /// and slack in turn. Every trial point is linearised afresh.
     fn backtrack(&self, s: &mut Scratch, solution: &[DVec3]) {
         let n = self.n;
-        self.relinearise_all(s);
+        self.relinearise_all(s, true);
         let start = self.residual(s);
         s.previous.clone_from(&s.delta);
         let mut scale = 1.0;
@@ -473,7 +506,7 @@ impl Step<'_> {
                 s.delta[i] = s.previous[i] + scale * (solution[i - 1] - s.previous[i]);
             }
             self.project(s);
-            self.relinearise_all(s);
+            self.relinearise_all(s, true);
             if self.residual(s) <= (1.0 - 1e-4 * scale) * start || scale < 1.0 / 64.0 {
                 break;
             }
@@ -526,14 +559,16 @@ impl Step<'_> {
         let n = self.n;
         let tolerance_squared = self.tolerance * self.tolerance;
         let refresh_squared = tolerance_squared * REFRESH_FRACTION * REFRESH_FRACTION;
-        let at = |s: &Scratch, i: usize| if i == 0 || i == n { s.delta[i] } else { y[i - 1] };
+        let one_af = 1.0 - self.alpha_f;
         let mut holds = true;
+        let mut lower = s.delta[0];
         for j in 0..n {
-            let change = at(s, j + 1) - at(s, j);
-            let exact = self.law(s, j).force(change);
+            let upper = if j + 1 == n { s.delta[n] } else { y[j] };
+            let change = upper - lower;
+            lower = upper;
+            let exact = s.laws[j].force(change, one_af);
             let model = &s.models[j];
-            let linear = model.force + model.stiffness * (change - model.linearised_change);
-            let error = (exact - linear).length_squared();
+            let error = (exact - model.known - model.stiffness * change).length_squared();
             holds &= error <= tolerance_squared;
             s.stale[j] = error > refresh_squared;
         }

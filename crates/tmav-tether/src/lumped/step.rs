@@ -220,6 +220,17 @@ pub fn output(params: &LumpedParams, state: &LumpedState, air: AirVelocity<'_>) 
     }
 }
 
+/// The drag's normal and tangential coefficients per unit length of segment, kg/m^2.
+pub(super) fn drag_per_length(params: &LumpedParams) -> (f64, f64) {
+    let config = params.config();
+    let drag = &config.drag;
+    let diameter = config.material.diameter();
+    (
+        0.5 * drag.air_density * drag.normal * diameter,
+        0.5 * drag.air_density * drag.tangential * std::f64::consts::PI * diameter,
+    )
+}
+
 /// Drag force on a segment (direction, stretched length) moving at `relative` to the air, and
 /// its Jacobian with respect to `relative` (negated: positive semi-definite).
 #[inline]
@@ -229,12 +240,9 @@ pub(super) fn segment_drag(
     length: f64,
     relative: DVec3,
 ) -> (DVec3, DMat3) {
-    let config = params.config();
-    let drag = &config.drag;
-    let diameter = config.material.diameter();
-    let normal_coefficient = 0.5 * drag.air_density * drag.normal * diameter * length;
-    let tangential_coefficient =
-        0.5 * drag.air_density * drag.tangential * std::f64::consts::PI * diameter * length;
+    let (normal_per_length, tangential_per_length) = drag_per_length(params);
+    let normal_coefficient = normal_per_length * length;
+    let tangential_coefficient = tangential_per_length * length;
     if normal_coefficient == 0.0 && tangential_coefficient == 0.0 {
         return (DVec3::ZERO, DMat3::ZERO);
     }
@@ -310,22 +318,22 @@ fn solve_step(
         let above = if i < n { length_alpha(i) } else { 0.0 };
         0.5 * mu * (below + above)
     }));
-    s.histories.clear();
-    s.histories.extend((0..n).map(|j| {
-        ea2 * (inner_strain[j] + c_half * (tension[j] - ea1 * inner_strain[j])) / denominator
-    }));
     s.start_direction.clear();
     s.start_length.clear();
+    s.laws.clear();
     for j in 0..n {
         let d = positions[j + 1] - positions[j];
         let length = d.length();
         s.start_length.push(length);
         s.start_direction.push(if length > TINY_LENGTH { d / length } else { DVec3::ZERO });
+        let history =
+            ea2 * (inner_strain[j] + c_half * (tension[j] - ea1 * inner_strain[j])) / denominator;
+        let length_new = if j == 0 { bottom_new } else { l0 };
+        s.laws.push(SegmentLaw::new(d, length, tension[j], length_new, history, k_eps, af));
     }
     s.contact.clone_from(contact);
     s.normal.clone_from(normal_force);
     let step = Step {
-        params,
         positions,
         velocities,
         accelerations,
@@ -339,7 +347,8 @@ fn solve_step(
         beta,
         inertia: (1.0 - am) / (beta * h * h),
         velocity_gain: one_af * gamma / (beta * h),
-        k_eps,
+        newmark_scale: 1.0 / (beta * h * h),
+        drag_per_length: drag_per_length(params),
         bottom_length: bottom_new,
         nominal_length: l0,
         gravity: params.gravity_vector(),
@@ -430,28 +439,53 @@ fn solve_step(
 /// `w = (alpha_f d_n + (1 - alpha_f) d_(n+1)) / (alpha_f l_n + (1 - alpha_f) l_(n+1))`, which
 /// for `rho_inf = 1` is Gonzalez's discrete gradient: the force then does exactly the work
 /// `T_alpha (l_(n+1) - l_n)`, so an elastic tether conserves energy through any rotation.
+///
+/// Stored with what stays fixed over the step folded in: with `l = l_(n+1)`,
+/// `T_alpha = tension_at_zero + tension_slope l` and the denominator of `w` is
+/// `weight_at_zero + (1 - alpha_f) l`; its numerator is `d_n + (1 - alpha_f) change`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub(super) struct SegmentLaw {
+    /// `d_n`, the segment's vector at the start of the step, m.
     pub(super) start: DVec3,
-    pub(super) start_length: f64,
-    pub(super) start_tension: f64,
-    pub(super) length: f64,
-    pub(super) history: f64,
-    pub(super) k_eps: f64,
-    pub(super) af: f64,
+    /// `alpha_f T_n - (1 - alpha_f) (K_eps + B)`, N.
+    pub(super) tension_at_zero: f64,
+    /// `(1 - alpha_f) K_eps / l_u` with `l_u` the unstretched length at the end of the step, N/m.
+    pub(super) tension_slope: f64,
+    /// `alpha_f l_n`, m.
+    pub(super) weight_at_zero: f64,
 }
 
 impl SegmentLaw {
-    /// The force on the lower node.
+    /// The law of a segment from its vector `start` (length `start_length`) and tension
+    /// `start_tension` at the start of the step, its unstretched length `length` at the end and
+    /// its history term `history` (`B`), with `K_eps` = `k_eps` and `alpha_f` = `af`.
     #[inline]
-    pub(super) fn force(&self, change: DVec3) -> DVec3 {
-        let one_af = 1.0 - self.af;
-        let end = self.start + change;
-        let end_length = end.length();
-        let end_tension = self.k_eps * (end_length / self.length - 1.0) - self.history;
-        let blended = (self.af * self.start_tension + one_af * end_tension).max(0.0);
-        let weight = self.af * self.start_length + one_af * end_length;
-        if weight > TINY_LENGTH {
-            blended * (self.af * self.start + one_af * end) / weight
+    pub(super) fn new(
+        start: DVec3,
+        start_length: f64,
+        start_tension: f64,
+        length: f64,
+        history: f64,
+        k_eps: f64,
+        af: f64,
+    ) -> Self {
+        let one_af = 1.0 - af;
+        Self {
+            start,
+            tension_at_zero: af * start_tension - one_af * (k_eps + history),
+            tension_slope: one_af * k_eps / length,
+            weight_at_zero: af * start_length,
+        }
+    }
+
+    /// The force on the lower node, with `one_af` = `1 - alpha_f`.
+    #[inline]
+    pub(super) fn force(&self, change: DVec3, one_af: f64) -> DVec3 {
+        let end_length = (self.start + change).length();
+        let blended = self.tension_at_zero + self.tension_slope * end_length;
+        let weight = self.weight_at_zero + one_af * end_length;
+        if blended > 0.0 && weight > TINY_LENGTH {
+            (self.start + one_af * change) * (blended / weight)
         } else {
             DVec3::ZERO
         }
@@ -463,24 +497,26 @@ impl SegmentLaw {
     /// unclamped (compressive) tension along `w` and its axial stiffness, without the
     /// geometric term, which for a compression would weaken the pivots.
     #[inline]
-    pub(super) fn force_and_jacobian(&self, change: DVec3, taut_hint: bool) -> (DVec3, DMat3) {
-        let one_af = 1.0 - self.af;
+    pub(super) fn force_and_jacobian(
+        &self,
+        change: DVec3,
+        one_af: f64,
+        taut_hint: bool,
+    ) -> (DVec3, DMat3) {
         let end = self.start + change;
         let end_length = end.length();
-        let end_tension = self.k_eps * (end_length / self.length - 1.0) - self.history;
-        let unclamped = self.af * self.start_tension + one_af * end_tension;
-        let weight = self.af * self.start_length + one_af * end_length;
+        let unclamped = self.tension_at_zero + self.tension_slope * end_length;
+        let weight = self.weight_at_zero + one_af * end_length;
         if weight <= TINY_LENGTH || (unclamped <= 0.0 && !taut_hint) {
             return (DVec3::ZERO, DMat3::ZERO);
         }
-        let direction = (self.af * self.start + one_af * end) / weight;
+        let direction = (self.start + one_af * change) * weight.recip();
         let end_direction = end.normalize_or_zero();
         // d(T w)/d(change) = w (dT/dl) t^T + T (I - w t^T)/D, with dT/dl = (1-af) K_eps / l
         // and dD/dl = (1-af).
-        let axial = one_af * self.k_eps / self.length;
         let geometric = one_af * unclamped.max(0.0) / weight;
         let jacobian = DMat3::from_diagonal(DVec3::splat(geometric))
-            + outer(direction, end_direction) * (axial - geometric);
+            + outer(direction, end_direction) * (self.tension_slope - geometric);
         (unclamped * direction, jacobian)
     }
 }
