@@ -4,16 +4,16 @@
 
 use std::sync::{Arc, Mutex};
 
-use numpy::ndarray::Array2;
 use numpy::{
-    IntoPyArray, PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods,
+    IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2,
+    PyUntypedArrayMethods,
 };
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::errors::scenario_error;
 use crate::hover::{
-    HoverBatch, HoverEnv, HoverError, HoverTask, OBSERVATION_SIZE, Slot, Variation,
+    HoverBatch, HoverEnv, HoverError, HoverTask, OBSERVATION_SIZE, Rows, Variation,
 };
 use crate::scenario::PyScenario;
 
@@ -150,6 +150,9 @@ pub(crate) struct PyHoverBatch {
     batch: Mutex<HoverBatch>,
     count: usize,
     action_size: usize,
+    /// The actions of the step, copied from Python's array (kept between steps, so a step
+    /// allocates nothing here).
+    actions: Vec<f64>,
 }
 
 type Arrays<'py> = (
@@ -159,19 +162,59 @@ type Arrays<'py> = (
     Bound<'py, PyArray1<bool>>,
 );
 
-fn arrays<'py>(py: Python<'py>, slots: &[Slot]) -> Arrays<'py> {
-    let mut observations = Vec::with_capacity(slots.len() * OBSERVATION_SIZE);
-    for slot in slots {
-        observations.extend_from_slice(&slot.observation);
+/// A step's actions as Python hands them: the action space's float32, or float64.
+#[derive(FromPyObject)]
+enum Actions<'py> {
+    Single(PyReadonlyArray2<'py, f32>),
+    Double(PyReadonlyArray2<'py, f64>),
+}
+
+impl Actions<'_> {
+    fn shape(&self) -> &[usize] {
+        match self {
+            Actions::Single(a) => a.shape(),
+            Actions::Double(a) => a.shape(),
+        }
     }
-    let observations = Array2::from_shape_vec((slots.len(), OBSERVATION_SIZE), observations)
-        .expect("one observation per slot");
-    (
-        observations.into_pyarray(py),
-        slots.iter().map(|s| s.outcome.reward).collect::<Vec<_>>().into_pyarray(py),
-        slots.iter().map(|s| s.outcome.terminated).collect::<Vec<_>>().into_pyarray(py),
-        slots.iter().map(|s| s.outcome.truncated).collect::<Vec<_>>().into_pyarray(py),
-    )
+
+    /// Copies the actions into `out` as f64 (exact from f32, as NumPy converts them for a
+    /// single environment): Python threads may write to the array while the GIL is released.
+    fn copy_to(&self, out: &mut Vec<f64>) -> PyResult<()> {
+        out.clear();
+        match self {
+            Actions::Single(a) => out.extend(a.as_slice()?.iter().map(|&x| f64::from(x))),
+            Actions::Double(a) => out.extend_from_slice(a.as_slice()?),
+        }
+        Ok(())
+    }
+}
+
+/// New arrays for every vehicle's results (new each step: Gymnasium's vector environments
+/// hand out arrays that the next step does not overwrite), and a batch step that writes
+/// into them.
+fn step_arrays<'py>(
+    py: Python<'py>,
+    count: usize,
+    fill: impl FnOnce(Rows<'_>) -> Result<(), HoverError> + Send,
+) -> PyResult<Arrays<'py>> {
+    let observations = PyArray2::<f64>::zeros(py, [count, OBSERVATION_SIZE], false);
+    let rewards = PyArray1::<f64>::zeros(py, count, false);
+    let terminated = PyArray1::<bool>::zeros(py, count, false);
+    let truncated = PyArray1::<bool>::zeros(py, count, false);
+    {
+        let (mut o, mut r) = (observations.readwrite(), rewards.readwrite());
+        let (mut te, mut tr) = (terminated.readwrite(), truncated.readwrite());
+        let rows = Rows {
+            observations: o.as_slice_mut()?,
+            rewards: r.as_slice_mut()?,
+            terminated: te.as_slice_mut()?,
+            truncated: tr.as_slice_mut()?,
+        };
+        // The arrays are new and no Python code holds them yet, so nothing else touches
+        // them while the GIL is released.
+        py.detach(|| fill(rows)).map_err(|e| hover_error(py, e))?;
+    }
+    Ok((observations, rewards, terminated, truncated))
 }
 
 impl PyHoverBatch {
@@ -195,7 +238,8 @@ impl PyHoverBatch {
         let task = task(py, &scenario, variations, settings)?;
         let action_size = task.action_size();
         let batch = HoverBatch::new(task, count, threads).map_err(|e| hover_error(py, e))?;
-        Ok(Self { batch: Mutex::new(batch), count, action_size })
+        let actions = Vec::with_capacity(count * action_size);
+        Ok(Self { batch: Mutex::new(batch), count, action_size, actions })
     }
 
     /// Vehicles.
@@ -211,19 +255,13 @@ impl PyHoverBatch {
         py: Python<'py>,
         seeds: Vec<Option<u64>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let batch = self.batch();
-        let slots = py.detach(|| batch.reset(&seeds).map(<[Slot]>::to_vec));
-        let slots = slots.map_err(|e| hover_error(py, e))?;
-        Ok(arrays(py, &slots).0)
+        let (count, batch) = (self.count, self.batch());
+        Ok(step_arrays(py, count, |rows| batch.reset(&seeds, rows))?.0)
     }
 
-    /// One step of every vehicle (`actions`: shape `(count, action_size)`): observations,
-    /// rewards, terminations, truncations.
-    fn step<'py>(
-        &mut self,
-        py: Python<'py>,
-        actions: PyReadonlyArray2<'py, f64>,
-    ) -> PyResult<Arrays<'py>> {
+    /// One step of every vehicle (`actions`: float32 or float64, shape
+    /// `(count, action_size)`): observations, rewards, terminations, truncations.
+    fn step<'py>(&mut self, py: Python<'py>, actions: Actions<'py>) -> PyResult<Arrays<'py>> {
         let shape = actions.shape();
         if shape != [self.count, self.action_size] {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
@@ -231,12 +269,10 @@ impl PyHoverBatch {
                 self.count, self.action_size
             )));
         }
-        // A copy: Python threads may write to the array while the GIL is released.
-        let actions = actions.as_slice()?.to_vec();
-        let batch = self.batch();
-        let slots = py.detach(|| batch.step(&actions).map(<[Slot]>::to_vec));
-        let slots = slots.map_err(|e| hover_error(py, e))?;
-        Ok(arrays(py, &slots))
+        actions.copy_to(&mut self.actions)?;
+        let Self { batch, actions, count, .. } = self;
+        let batch = batch.get_mut().unwrap_or_else(std::sync::PoisonError::into_inner);
+        step_arrays(py, *count, |rows| batch.step(actions, rows))
     }
 
     /// Each vehicle's simulated time in its episode, s.

@@ -290,9 +290,37 @@ impl HoverTask {
 struct Episode {
     plant: Plant,
     laws: ControllerStack,
-    reference: Reference,
+    reference: Waypoints,
     steps: usize,
     ended: bool,
+}
+
+/// The scenario's reference, read several times a plant step: one waypoint (the hover
+/// task's) is that point at every time, kept inline; a [`Reference`] keeps its waypoints on
+/// the heap, which is a cache miss per vehicle when a batch cycles through a thousand.
+enum Waypoints {
+    /// One waypoint: [`Reference::position`] returns it at any time.
+    Fixed(DVec3),
+    /// Several: looked up by time.
+    Timed(Reference),
+}
+
+impl Waypoints {
+    fn new(reference: Reference) -> Self {
+        match reference.positions() {
+            [only] => Waypoints::Fixed(*only),
+            _ => Waypoints::Timed(reference),
+        }
+    }
+
+    /// The same as [`Reference::position`].
+    #[inline]
+    fn position(&self, t: f64) -> DVec3 {
+        match self {
+            Waypoints::Fixed(position) => *position,
+            Waypoints::Timed(reference) => reference.position(t),
+        }
+    }
 }
 
 /// One vehicle's environment.
@@ -320,7 +348,7 @@ impl HoverEnv {
         self.episode = Some(Episode {
             plant: scenario.plant(),
             laws: ControllerStack::new(scenario.config.controllers),
-            reference: scenario.config.reference,
+            reference: Waypoints::new(scenario.config.reference),
             steps: 0,
             ended: false,
         });
@@ -375,8 +403,9 @@ impl HoverEnv {
         ];
     }
 
-    /// The command an action asks for (entries clipped to `[-1, 1]`; NaN is refused).
-    fn asked(&self, action: &[f64], plant: &Plant) -> Result<Command, HoverError> {
+    /// The command an action asks for (entries clipped to `[-1, 1]`; NaN is refused);
+    /// `reach` is `sin(tilt_max)`, the horizontal part of the normal at full action.
+    fn asked(&self, action: &[f64], plant: &Plant, reach: f64) -> Result<Command, HoverError> {
         let size = self.task.action_size();
         if action.len() != size {
             return Err(HoverError::new(
@@ -390,7 +419,6 @@ impl HoverEnv {
         let a = |i: usize| action[i].clamp(-1.0, 1.0);
         let range = plant.config().thrust_range;
         let thrust = range.min + 0.5 * (a(0) + 1.0) * (range.max - range.min);
-        let reach = self.task.tilt_max.sin();
         let horizontal = glam::DVec2::new(a(1), a(2)) * reach;
         let horizontal = if horizontal.length() > reach {
             horizontal * (reach / horizontal.length())
@@ -409,13 +437,19 @@ impl HoverEnv {
     /// One action over `frame_skip` plant steps (fewer when the episode terminates on the
     /// way). Refused before the first reset or after the end of an episode.
     pub fn step(&mut self, action: &[f64]) -> Result<StepOutcome, HoverError> {
+        self.step_with(action, self.task.tilt_max.sin())
+    }
+
+    /// [`HoverEnv::step`] with `sin(tilt_max)` computed by the caller (a batch computes it
+    /// once for all its vehicles).
+    fn step_with(&mut self, action: &[f64], reach: f64) -> Result<StepOutcome, HoverError> {
         let Some(episode) = self.episode.as_ref() else {
             return Err(HoverError::new("", "call reset() before step()"));
         };
         if episode.ended {
             return Err(HoverError::new("", "the episode has ended: call reset()"));
         }
-        let asked = self.asked(action, &episode.plant)?;
+        let asked = self.asked(action, &episode.plant, reach)?;
         // Borrowed apart (no clone of the shared task: its count would be a cache line that
         // every thread of a batch writes).
         let (task, episode) = (&*self.task, self.episode.as_mut().expect("checked above"));
@@ -439,9 +473,11 @@ impl Episode {
     /// One plant step under the laws and the action's command; why it must end, if it must.
     #[inline]
     fn plant_step(&mut self, asked: &Command, task: &HoverTask) -> Termination {
-        let observation = *self.plant.observation();
+        // Borrowed, not copied: the observation is 700 bytes, most of them parts this task
+        // has not got (rotors, a moving base).
+        let observation = self.plant.observation();
         let target = Target::at(self.reference.position(observation.time));
-        let Ok(command) = self.laws.command_with(&observation, &target, asked) else {
+        let Ok(command) = self.laws.command_with(observation, &target, asked) else {
             // The task was checked to fit the scenario; a refusal here is a plant that
             // cannot go on.
             return Termination::Diverged;
@@ -471,26 +507,52 @@ impl Episode {
     }
 }
 
-/// One vehicle's results of a batch step.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Slot {
-    /// The observation after the step (after the reset, for a vehicle reset).
-    pub observation: [f64; OBSERVATION_SIZE],
-    /// The step's outcome.
-    pub outcome: StepOutcome,
+/// Where a batch writes its vehicles' results, one row per vehicle: the arrays Python gets,
+/// filled in place by the threads (no copy, no allocation).
+pub struct Rows<'a> {
+    /// The observations after the step (after the reset, for a vehicle reset), one after
+    /// the other: `count * OBSERVATION_SIZE` numbers.
+    pub observations: &'a mut [f64],
+    /// The rewards.
+    pub rewards: &'a mut [f64],
+    /// Ended by a termination condition.
+    pub terminated: &'a mut [bool],
+    /// Ended by the time limit.
+    pub truncated: &'a mut [bool],
+}
+
+impl Rows<'_> {
+    fn check(&self, count: usize) -> Result<(), HoverError> {
+        let lengths = [
+            ("observations", self.observations.len(), count * OBSERVATION_SIZE),
+            ("rewards", self.rewards.len(), count),
+            ("terminated", self.terminated.len(), count),
+            ("truncated", self.truncated.len(), count),
+        ];
+        for (name, got, needed) in lengths {
+            if got != needed {
+                return Err(HoverError::new(
+                    name,
+                    format!("needs {needed} entries for {count} environments, got {got}"),
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Many vehicles of one task, stepped on a thread pool, with next-step autoreset: a vehicle
 /// whose episode ended is reset by the next step (its action ignored, reward 0).
 pub struct HoverBatch {
     envs: Vec<HoverEnv>,
-    slots: Vec<Slot>,
     pool: rayon::ThreadPool,
 }
 
-/// Vehicles per task of the pool: a step of one vehicle is a microsecond, so smaller pieces
-/// would cost more in scheduling than they share.
-const MIN_VEHICLES_PER_TASK: usize = 32;
+/// Pieces of a batch per thread of the pool. Each piece is a run of neighbouring vehicles
+/// that one task steps one after the other (so the pool is asked once per piece, not once
+/// per vehicle); a few per thread, so that a thread whose piece holds resets (a reset costs
+/// about 35 vehicle-steps) leaves the others to the other threads.
+const PIECES_PER_THREAD: usize = 4;
 
 impl HoverBatch {
     /// `count` vehicles of `task` (validated by the caller) on `threads` threads (`None`:
@@ -505,8 +567,7 @@ impl HoverBatch {
         }
         let pool = thread_pool(threads)?;
         let envs = (0..count).map(|_| HoverEnv::new(Arc::clone(&task))).collect();
-        let empty = Slot { observation: [0.0; OBSERVATION_SIZE], outcome: StepOutcome::RESET };
-        Ok(Self { envs, slots: vec![empty; count], pool })
+        Ok(Self { envs, pool })
     }
 
     /// The vehicles.
@@ -515,8 +576,9 @@ impl HoverBatch {
         &self.envs
     }
 
-    /// Resets every vehicle, vehicle `i` with `seeds[i]` (`None`: its stream goes on).
-    pub fn reset(&mut self, seeds: &[Option<u64>]) -> Result<&[Slot], HoverError> {
+    /// Resets every vehicle, vehicle `i` with `seeds[i]` (`None`: its stream goes on), and
+    /// writes the first observations (and zero rewards) to `rows`.
+    pub fn reset(&mut self, seeds: &[Option<u64>], rows: Rows<'_>) -> Result<(), HoverError> {
         if seeds.len() != self.envs.len() {
             return Err(HoverError::new(
                 "seed",
@@ -527,15 +589,18 @@ impl HoverBatch {
                 ),
             ));
         }
-        self.each_vehicle(seeds.par_iter(), |env, seed| {
-            env.reset(*seed)?;
+        self.each_vehicle(rows, |env, i| {
+            env.reset(seeds[i])?;
             Ok(StepOutcome::RESET)
         })
     }
 
-    /// One step of every vehicle: `actions` holds one action after the other.
-    pub fn step(&mut self, actions: &[f64]) -> Result<&[Slot], HoverError> {
-        let size = self.envs.first().map_or(3, |e| e.task.action_size());
+    /// One step of every vehicle (`actions` holds one action after the other); the results
+    /// go to `rows`.
+    pub fn step(&mut self, actions: &[f64], rows: Rows<'_>) -> Result<(), HoverError> {
+        // A batch has at least one vehicle (`new`), and they share one task.
+        let (size, reach) =
+            self.envs.first().map_or((0, 0.0), |e| (e.task.action_size(), e.task.tilt_max.sin()));
         if actions.len() != size * self.envs.len() {
             return Err(HoverError::new(
                 "actions",
@@ -546,36 +611,53 @@ impl HoverBatch {
                 ),
             ));
         }
-        self.each_vehicle(actions.par_chunks(size), |env, action| {
+        self.each_vehicle(rows, |env, i| {
             if env.needs_reset() {
                 env.reset(None)?;
                 Ok(StepOutcome::RESET)
             } else {
-                env.step(action)
+                env.step_with(&actions[i * size..(i + 1) * size], reach)
             }
         })
     }
 
-    /// `act` on every vehicle with its input, on the pool; each slot gets the outcome and
-    /// the observation after it.
-    fn each_vehicle<I: IndexedParallelIterator>(
+    /// `act` on every vehicle (with its index), in contiguous pieces on the pool; each row
+    /// gets the outcome and the observation after it.
+    fn each_vehicle(
         &mut self,
-        inputs: I,
-        act: impl Fn(&mut HoverEnv, I::Item) -> Result<StepOutcome, HoverError> + Sync + Send,
-    ) -> Result<&[Slot], HoverError> {
-        let (envs, slots) = (&mut self.envs, &mut self.slots);
+        rows: Rows<'_>,
+        act: impl Fn(&mut HoverEnv, usize) -> Result<StepOutcome, HoverError> + Sync,
+    ) -> Result<(), HoverError> {
+        rows.check(self.envs.len())?;
+        let pieces = self.pool.current_num_threads() * PIECES_PER_THREAD;
+        let len = self.envs.len().div_ceil(pieces).max(1);
+        let Rows { observations, rewards, terminated, truncated } = rows;
+        let pieces = self
+            .envs
+            .par_chunks_mut(len)
+            .zip(observations.par_chunks_mut(len * OBSERVATION_SIZE))
+            .zip(rewards.par_chunks_mut(len))
+            .zip(terminated.par_chunks_mut(len))
+            .zip(truncated.par_chunks_mut(len))
+            .enumerate();
         self.pool.install(|| {
-            envs.par_iter_mut()
-                .zip(slots.par_iter_mut())
-                .zip(inputs)
-                .with_min_len(MIN_VEHICLES_PER_TASK)
-                .try_for_each(|((env, slot), input)| {
-                    slot.outcome = act(env, input)?;
-                    env.observe(&mut slot.observation);
+            pieces.try_for_each(
+                |(piece, ((((envs, observations), rewards), terminated), truncated))| {
+                    let (observations, _) = observations.as_chunks_mut::<OBSERVATION_SIZE>();
+                    let rows = observations.iter_mut().zip(rewards).zip(terminated).zip(truncated);
+                    for (j, (env, (((observation, reward), terminated), truncated))) in
+                        envs.iter_mut().zip(rows).enumerate()
+                    {
+                        let outcome = act(env, piece * len + j)?;
+                        env.observe(observation);
+                        *reward = outcome.reward;
+                        *terminated = outcome.terminated;
+                        *truncated = outcome.truncated;
+                    }
                     Ok(())
-                })
-        })?;
-        Ok(&self.slots)
+                },
+            )
+        })
     }
 }
 
@@ -588,4 +670,31 @@ pub fn thread_pool(threads: Option<usize>) -> Result<rayon::ThreadPool, HoverErr
         .num_threads(threads.unwrap_or(0))
         .build()
         .map_err(|e| HoverError::new("threads", e.to_string()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The inline waypoint is the reference's own answer, bit for bit, at any time (before
+    /// the start, at it, between steps, far after), and several waypoints are looked up as
+    /// the reference does.
+    #[test]
+    fn waypoints_give_the_references_positions() {
+        let times = [-1.0, 0.0, 0.001, 0.002, 1.5, 2.0, 2.5, 1e9];
+        let one = Reference::new(vec![0.0], vec![DVec3::new(6.0, 0.0, 8.0)]).expect("valid");
+        let three = Reference::new(
+            vec![0.0, 1.0, 2.0],
+            vec![DVec3::X, DVec3::new(1.0, 2.0, 3.0), DVec3::new(-4.0, 0.5, 9.0)],
+        )
+        .expect("valid");
+        for reference in [one, three] {
+            let waypoints = Waypoints::new(reference.clone());
+            let fixed = matches!(waypoints, Waypoints::Fixed(_));
+            assert_eq!(fixed, reference.positions().len() == 1);
+            for t in times {
+                assert_eq!(waypoints.position(t), reference.position(t), "t = {t}");
+            }
+        }
+    }
 }

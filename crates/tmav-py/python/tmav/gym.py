@@ -179,7 +179,12 @@ class TetheredHoverVectorEnv(VectorEnv):
         return self._core.reset(seeds), {}
 
     def step(self, actions):
-        actions = np.ascontiguousarray(actions, dtype=np.float64).reshape(self.num_envs, -1)
+        # float32 (the action space's type) goes to Rust as it is and is widened there, like
+        # any other type here: exactly, as a single environment's step widens it.
+        actions = np.asarray(actions)
+        if actions.dtype != np.float32:
+            actions = actions.astype(np.float64, copy=False)
+        actions = np.ascontiguousarray(actions).reshape(self.num_envs, -1)
         observations, rewards, terminations, truncations = self._core.step(actions)
         return observations, rewards, terminations, truncations, {}
 

@@ -6,7 +6,7 @@ use std::sync::Arc;
 
 use serde_json::Value;
 use tmav_py::hover::{
-    HoverBatch, HoverEnv, HoverTask, OBSERVATION_SIZE, StepOutcome, Termination, Variation,
+    HoverBatch, HoverEnv, HoverTask, OBSERVATION_SIZE, Rows, StepOutcome, Termination, Variation,
 };
 
 const HOVER: &str = include_str!("../../python/tmav/data/tethered-hover.json");
@@ -178,14 +178,58 @@ fn a_batch_equals_single_environments_at_any_thread_count() {
         let mut batch =
             HoverBatch::new(Arc::clone(&settings), count, Some(threads)).expect("builds");
         let seeds: Vec<Option<u64>> = (0..count).map(|i| Some(100 + i as u64)).collect();
-        batch.reset(&seeds).expect("resets");
+        let mut rows = OwnedRows::new(count);
+        batch.reset(&seeds, rows.rows()).expect("resets");
         for (k, step) in expected.iter().enumerate() {
             let actions: Vec<f64> = (0..count).flat_map(|i| action(k, i)).collect();
-            let slots = batch.step(&actions).expect("steps");
-            for (slot, (observation, outcome)) in slots.iter().zip(step) {
-                assert_eq!(slot.observation.map(f64::to_bits), observation.map(f64::to_bits));
-                assert_eq!(slot.outcome, *outcome);
+            batch.step(&actions, rows.rows()).expect("steps");
+            for (i, (observation, outcome)) in step.iter().enumerate() {
+                let row = &rows.observations[i * OBSERVATION_SIZE..(i + 1) * OBSERVATION_SIZE];
+                let bits = |o: &[f64]| o.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(row), bits(observation), "vehicle {i}, step {k}");
+                assert_eq!(rows.rewards[i].to_bits(), outcome.reward.to_bits());
+                assert_eq!(rows.terminated[i], outcome.terminated);
+                assert_eq!(rows.truncated[i], outcome.truncated);
             }
         }
     }
+}
+
+/// A batch's result arrays, owned (Python's NumPy arrays in the package).
+struct OwnedRows {
+    observations: Vec<f64>,
+    rewards: Vec<f64>,
+    terminated: Vec<bool>,
+    truncated: Vec<bool>,
+}
+
+impl OwnedRows {
+    fn new(count: usize) -> Self {
+        Self {
+            observations: vec![f64::NAN; count * OBSERVATION_SIZE],
+            rewards: vec![f64::NAN; count],
+            terminated: vec![false; count],
+            truncated: vec![false; count],
+        }
+    }
+
+    fn rows(&mut self) -> Rows<'_> {
+        Rows {
+            observations: &mut self.observations,
+            rewards: &mut self.rewards,
+            terminated: &mut self.terminated,
+            truncated: &mut self.truncated,
+        }
+    }
+}
+
+/// Result arrays of the wrong length are refused with the array's name, not a panic.
+#[test]
+fn a_batch_refuses_rows_of_the_wrong_length() {
+    let settings = Arc::new(task());
+    let mut batch = HoverBatch::new(settings, 3, Some(1)).expect("builds");
+    let mut rows = OwnedRows::new(2);
+    let error = batch.reset(&[Some(1), Some(2), Some(3)], rows.rows()).expect_err("refused");
+    assert_eq!(error.path, "observations");
+    assert!(error.rule.contains("needs 33 entries for 3 environments, got 22"), "{error}");
 }

@@ -156,6 +156,49 @@ def test_the_vector_env_equals_single_envs_stepped_one_by_one_at_any_thread_coun
             assert truncated.tolist() == [t for _, _, t in outcomes[k]]
 
 
+def test_a_larger_vector_env_equals_single_envs_in_any_piece_and_for_any_action_type():
+    """37 vehicles on 1 to 3 threads: the batch steps them in runs of neighbours (a few runs per
+    thread, 37 not a multiple of any), and float32 actions (widened in Rust) give what float64
+    ones (widened by NumPy) and the single environments give, bit for bit."""
+    count, seed, settings = 37, 3, {"max_episode_steps": 25, "max_distance": 0.3}
+    rng = np.random.default_rng(8)
+    actions = rng.uniform(-1, 1, size=(40, count, 3)).astype(np.float32)
+    actions[:, ::5, 0] = 1.0
+    history, outcomes = step_single_envs(count, seed, actions, **settings)
+    assert any(t for step in outcomes for _, t, _ in step), "some vehicle terminated"
+    for threads in (1, 2, 3):
+        for dtype in (np.float32, np.float64):
+            envs = tmav.gym.TetheredHoverVectorEnv(num_envs=count, threads=threads, **settings)
+            observations, _ = envs.reset(seed=seed)
+            assert np.array_equal(observations, history[0])
+            for k, batch in enumerate(actions):
+                observations, rewards, terminated, truncated, _ = envs.step(batch.astype(dtype))
+                assert np.array_equal(observations, history[k + 1]), (threads, dtype, k)
+                assert rewards.tolist() == [r for r, _, _ in outcomes[k]]
+                assert terminated.tolist() == [t for _, t, _ in outcomes[k]]
+                assert truncated.tolist() == [t for _, _, t in outcomes[k]]
+
+
+def test_each_step_returns_new_arrays():
+    """The arrays of one step are not overwritten by the next (they are written in place by the
+    Rust threads, into arrays made for that step)."""
+    envs = tmav.gym.TetheredHoverVectorEnv(num_envs=3, threads=2)
+    first, _ = envs.reset(seed=0)
+    kept = first.copy()
+    second, rewards, *_ = envs.step(np.zeros((3, 3), dtype=np.float32))
+    third, *_ = envs.step(np.ones((3, 3)))
+    assert np.array_equal(first, kept)
+    assert not np.shares_memory(second, third) and not np.array_equal(second, third)
+    assert second.flags.writeable and rewards.dtype == np.float64
+
+
+def test_bad_action_arrays_are_refused():
+    envs = tmav.gym.TetheredHoverVectorEnv(num_envs=2, threads=1)
+    envs.reset(seed=0)
+    with pytest.raises(ValueError, match=r"shape \(2, 3\)"):
+        envs._core.step(np.zeros((2, 4)))
+
+
 def test_make_vec_builds_the_rust_vector_env():
     envs = gymnasium.make_vec("tmav/TetheredHover-v0", num_envs=4, vectorization_mode="vector_entry_point")
     assert isinstance(envs.unwrapped, tmav.gym.TetheredHoverVectorEnv)
