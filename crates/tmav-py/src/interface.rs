@@ -1,6 +1,7 @@
 //! The controller interface in Python: what a Python controller is given (`Observation`,
-//! `TetherObservation`, `BaseObservation`, `Target`) and what it returns (`ThrustNormal`, `ThrustAttitude`,
-//! `ThrustTorque`, `Winch`), mirrors of `tmav_control`'s types.
+//! `TetherObservation`, `BaseObservation`, `RotorsObservation`, `Target`) and what it returns
+//! (`ThrustNormal`, `ThrustAttitude`, `ThrustTorque`, `RotorThrusts`, `Winch`), mirrors of
+//! `tmav_control`'s types.
 //!
 //! Vectors are tuples of floats, built when read (a controller pays only for what it reads);
 //! quaternions are `(x, y, z, w)` (scalar last, as glam and SciPy's `Rotation.from_quat`), body
@@ -9,7 +10,8 @@
 use glam::{DQuat, DVec3};
 use pyo3::prelude::*;
 use tmav_control::{
-    BaseObservation, Command, FlightCommand, Observation, Setpoints, Target, TetherObservation,
+    BaseObservation, Command, FlightCommand, MAX_ROTORS, Observation, RotorsObservation, Setpoints,
+    Target, TetherObservation,
 };
 
 type Vector = (f64, f64, f64);
@@ -80,6 +82,13 @@ impl PyObservation {
         self.observation.base.map(|base| PyBaseObservation { base })
     }
 
+    /// The rotors as the controllers may know them (speeds, known health); `None` for a
+    /// vehicle modelled by its total thrust.
+    #[getter]
+    fn rotors(&self) -> Option<PyRotorsObservation> {
+        self.observation.rotors.map(|rotors| PyRotorsObservation { rotors })
+    }
+
     fn __repr__(&self) -> String {
         let o = &self.observation;
         let elided = |present: bool| if present { "..." } else { "None" };
@@ -146,6 +155,45 @@ impl PyBaseObservation {
             self.velocity(),
             self.base.heading
         )
+    }
+}
+
+/// The rotors as the controllers may know them: their speeds (the ESCs' telemetry) and
+/// their health as the fault detection reports it (a failure shows only after its detection
+/// delay). One entry per rotor, in the airframe's order.
+#[pyclass(name = "RotorsObservation", module = "tmav", frozen)]
+pub(crate) struct PyRotorsObservation {
+    rotors: RotorsObservation,
+}
+
+#[pymethods]
+impl PyRotorsObservation {
+    /// Number of rotors.
+    #[getter]
+    fn count(&self) -> usize {
+        self.rotors.count
+    }
+
+    /// Rotor speeds, rad/s.
+    #[getter]
+    fn speeds(&self) -> Vec<f64> {
+        self.rotors.speeds().to_vec()
+    }
+
+    /// Each rotor's known effectiveness in `[0, 1]` (1 healthy, 0 off).
+    #[getter]
+    fn effectiveness(&self) -> Vec<f64> {
+        self.rotors.effectiveness().to_vec()
+    }
+
+    /// Whether each rotor is known to be stuck at its speed.
+    #[getter]
+    fn stuck(&self) -> Vec<bool> {
+        self.rotors.stuck[..self.rotors.count].to_vec()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("RotorsObservation(speeds={:?})", self.rotors.speeds())
     }
 }
 
@@ -341,6 +389,42 @@ impl ThrustTorque {
     }
 }
 
+/// One thrust per rotor (N, in the airframe's order), for a vehicle with rotors whose
+/// scenario leaves the attitude to the program (`attitude_control` external): the plant turns
+/// each into a motor speed command within the rotor's limits. `reel_in_speed` as for
+/// `ThrustNormal`.
+#[pyclass(name = "RotorThrusts", module = "tmav", frozen)]
+pub(crate) struct RotorThrusts {
+    thrusts: Vec<f64>,
+    #[pyo3(get)]
+    reel_in_speed: Option<f64>,
+}
+
+#[pymethods]
+impl RotorThrusts {
+    #[new]
+    #[pyo3(signature = (thrusts, reel_in_speed = None))]
+    fn new(thrusts: Vec<f64>, reel_in_speed: Option<f64>) -> PyResult<Self> {
+        if thrusts.len() > MAX_ROTORS {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "thrusts: at most {MAX_ROTORS} rotors, got {}",
+                thrusts.len()
+            )));
+        }
+        Ok(Self { thrusts, reel_in_speed })
+    }
+
+    /// The rotor thrusts, N.
+    #[getter]
+    fn thrusts(&self) -> Vec<f64> {
+        self.thrusts.clone()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("RotorThrusts(thrusts={:?}, reel_in_speed={:?})", self.thrusts, self.reel_in_speed)
+    }
+}
+
 /// A winch command alone (the reel-in speed, m/s), for a controller that drives only the
 /// winch (`tether.tension_control` external, the flight left to built-in laws).
 #[pyclass(name = "Winch", module = "tmav", frozen)]
@@ -385,11 +469,18 @@ pub(crate) fn command_of(returned: &Bound<'_, PyAny>) -> PyResult<Command> {
         };
         return Ok(with_reel(flight, c.reel_in_speed, Setpoints::default()));
     }
+    if let Ok(c) = returned.cast::<RotorThrusts>() {
+        let c = c.get();
+        let thrusts = tmav_control::RotorThrusts::new(&c.thrusts)
+            .expect("at most MAX_ROTORS thrusts, checked when the command was made");
+        let flight = FlightCommand::RotorThrusts(thrusts);
+        return Ok(with_reel(flight, c.reel_in_speed, Setpoints::default()));
+    }
     if let Ok(c) = returned.cast::<Winch>() {
         return Ok(Command::winch(c.get().reel_in_speed));
     }
     Err(pyo3::exceptions::PyTypeError::new_err(format!(
-        "must return tmav.ThrustNormal, tmav.ThrustAttitude, tmav.ThrustTorque or tmav.Winch, got {}",
+        "must return tmav.ThrustNormal, tmav.ThrustAttitude, tmav.ThrustTorque, tmav.RotorThrusts or tmav.Winch, got {}",
         returned.get_type().name().map_or_else(|_| "?".to_owned(), |n| n.to_string())
     )))
 }

@@ -36,10 +36,12 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<interface::PyObservation>()?;
     m.add_class::<interface::PyTetherObservation>()?;
     m.add_class::<interface::PyBaseObservation>()?;
+    m.add_class::<interface::PyRotorsObservation>()?;
     m.add_class::<interface::PyTarget>()?;
     m.add_class::<interface::ThrustNormal>()?;
     m.add_class::<interface::ThrustAttitude>()?;
     m.add_class::<interface::ThrustTorque>()?;
+    m.add_class::<interface::RotorThrusts>()?;
     m.add_class::<interface::Winch>()?;
     m.add_class::<model::PyTetherMaterial>()?;
     m.add_class::<model::PyTetherCoefficients>()?;

@@ -133,11 +133,15 @@ impl Stepping {
         }
     }
 
-    fn steps_done(&self) -> usize {
+    fn plant(&self) -> &tmav_sim::Plant {
         match self {
-            Stepping::BuiltIn(s) => s.plant().steps_done(),
-            Stepping::Program(s) => s.plant().steps_done(),
+            Stepping::BuiltIn(s) => s.plant(),
+            Stepping::Program(s) => s.plant(),
         }
+    }
+
+    fn steps_done(&self) -> usize {
+        self.plant().steps_done()
     }
 
     fn reset(&mut self) {
@@ -370,6 +374,24 @@ impl PySimulation {
     #[getter]
     fn n_steps(&mut self) -> usize {
         self.state().scenario.n_steps()
+    }
+
+    /// The rotors' thrust commands of the last step (N, one per rotor, as the plant took
+    /// them: after the allocation for a built-in attitude loop, the program's own for
+    /// `RotorThrusts`); zeros before the first step, `None` without rotors.
+    #[getter]
+    fn rotor_commands(&mut self) -> PyResult<Option<Vec<f64>>> {
+        let plant = self.state().stepping()?.plant();
+        Ok(plant.rotor_record().map(|(commanded, _, _)| commanded.to_vec()))
+    }
+
+    /// The rotors' actual thrusts at the start of the last step (N, `effectiveness kT w^2`
+    /// at the motors' speeds then, the speeds the observation before that step showed);
+    /// `None` without rotors.
+    #[getter]
+    fn rotor_thrusts(&mut self) -> PyResult<Option<Vec<f64>>> {
+        let plant = self.state().stepping()?.plant();
+        Ok(plant.rotor_record().map(|(_, thrusts, _)| thrusts.to_vec()))
     }
 
     /// What the controllers see now.
