@@ -1,5 +1,5 @@
 //! The controller interface in Python: what a Python controller is given (`Observation`,
-//! `TetherObservation`, `RotorsObservation`, `BaseObservation`, `Target`) and what it returns
+//! `TetherObservation`, `BaseObservation`, `RotorsObservation`, `Target`) and what it returns
 //! (`ThrustNormal`, `ThrustAttitude`, `ThrustTorque`, `RotorThrusts`, `Winch`), mirrors of
 //! `tmav_control`'s types.
 //!
@@ -76,74 +76,29 @@ impl PyObservation {
         self.observation.tether.map(|tether| PyTetherObservation { tether })
     }
 
-    /// The rotors as the controllers may know them (speeds, known health); `None` without an
-    /// airframe (`vehicle.rotors` none).
-    #[getter]
-    fn rotors(&self) -> Option<PyRotorsObservation> {
-        self.observation.rotors.map(|rotors| PyRotorsObservation { rotors })
-    }
-
     /// The base the winch stands on (a truck, a ship); `None` when it is fixed.
     #[getter]
     fn base(&self) -> Option<PyBaseObservation> {
         self.observation.base.map(|base| PyBaseObservation { base })
     }
 
+    /// The rotors as the controllers may know them (speeds, known health); `None` for a
+    /// vehicle modelled by its total thrust.
+    #[getter]
+    fn rotors(&self) -> Option<PyRotorsObservation> {
+        self.observation.rotors.map(|rotors| PyRotorsObservation { rotors })
+    }
+
     fn __repr__(&self) -> String {
         let o = &self.observation;
         let elided = |present: bool| if present { "..." } else { "None" };
         format!(
-            "Observation(time={}, position={:?}, velocity={:?}, tether={}, rotors={}, base={})",
+            "Observation(time={}, position={:?}, velocity={:?}, tether={}, base={})",
             o.time,
             self.position(),
             self.velocity(),
             elided(o.tether.is_some()),
-            elided(o.rotors.is_some()),
             elided(o.base.is_some())
-        )
-    }
-}
-
-/// The rotors as the controllers may know them, in the airframe's order (rotor 1 first): the
-/// speeds (the ESCs' telemetry) and the health the fault detection reports (a failure shows
-/// only after its detection delay).
-#[pyclass(name = "RotorsObservation", module = "tmav", frozen)]
-pub(crate) struct PyRotorsObservation {
-    rotors: RotorsObservation,
-}
-
-#[pymethods]
-impl PyRotorsObservation {
-    /// Number of rotors.
-    #[getter]
-    fn count(&self) -> usize {
-        self.rotors.count
-    }
-
-    /// Rotor speeds, rad/s (thrust is `thrust_coefficient * speed**2`).
-    #[getter]
-    fn speeds(&self) -> Vec<f64> {
-        self.rotors.speeds().to_vec()
-    }
-
-    /// Each rotor's known effectiveness in `[0, 1]` (1 healthy, 0 off).
-    #[getter]
-    fn effectiveness(&self) -> Vec<f64> {
-        self.rotors.effectiveness().to_vec()
-    }
-
-    /// Whether each rotor is known to be stuck at its speed.
-    #[getter]
-    fn stuck(&self) -> Vec<bool> {
-        self.rotors.stuck[..self.rotors.count].to_vec()
-    }
-
-    fn __repr__(&self) -> String {
-        format!(
-            "RotorsObservation(count={}, speeds={:?}, effectiveness={:?})",
-            self.rotors.count,
-            self.speeds(),
-            self.effectiveness()
         )
     }
 }
@@ -200,6 +155,45 @@ impl PyBaseObservation {
             self.velocity(),
             self.base.heading
         )
+    }
+}
+
+/// The rotors as the controllers may know them: their speeds (the ESCs' telemetry) and
+/// their health as the fault detection reports it (a failure shows only after its detection
+/// delay). One entry per rotor, in the airframe's order.
+#[pyclass(name = "RotorsObservation", module = "tmav", frozen)]
+pub(crate) struct PyRotorsObservation {
+    rotors: RotorsObservation,
+}
+
+#[pymethods]
+impl PyRotorsObservation {
+    /// Number of rotors.
+    #[getter]
+    fn count(&self) -> usize {
+        self.rotors.count
+    }
+
+    /// Rotor speeds, rad/s.
+    #[getter]
+    fn speeds(&self) -> Vec<f64> {
+        self.rotors.speeds().to_vec()
+    }
+
+    /// Each rotor's known effectiveness in `[0, 1]` (1 healthy, 0 off).
+    #[getter]
+    fn effectiveness(&self) -> Vec<f64> {
+        self.rotors.effectiveness().to_vec()
+    }
+
+    /// Whether each rotor is known to be stuck at its speed.
+    #[getter]
+    fn stuck(&self) -> Vec<bool> {
+        self.rotors.stuck[..self.rotors.count].to_vec()
+    }
+
+    fn __repr__(&self) -> String {
+        format!("RotorsObservation(speeds={:?})", self.rotors.speeds())
     }
 }
 
@@ -395,10 +389,10 @@ impl ThrustTorque {
     }
 }
 
-/// One thrust per rotor (N, in the airframe's order, rotor 1 first), for a controller that
-/// flies the rotors itself (`attitude_control` external with an airframe): each becomes a motor
-/// speed command within the rotor's limits, and the motors follow with their lag.
-/// `reel_in_speed` as for `ThrustNormal`.
+/// One thrust per rotor (N, in the airframe's order), for a vehicle with rotors whose
+/// scenario leaves the attitude to the program (`attitude_control` external): the plant turns
+/// each into a motor speed command within the rotor's limits. `reel_in_speed` as for
+/// `ThrustNormal`.
 #[pyclass(name = "RotorThrusts", module = "tmav", frozen)]
 pub(crate) struct RotorThrusts {
     thrusts: Vec<f64>,
@@ -413,14 +407,14 @@ impl RotorThrusts {
     fn new(thrusts: Vec<f64>, reel_in_speed: Option<f64>) -> PyResult<Self> {
         if thrusts.len() > MAX_ROTORS {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "RotorThrusts: at most {MAX_ROTORS} rotors, got {} thrusts",
+                "thrusts: at most {MAX_ROTORS} rotors, got {}",
                 thrusts.len()
             )));
         }
         Ok(Self { thrusts, reel_in_speed })
     }
 
-    /// The thrusts, N.
+    /// The rotor thrusts, N.
     #[getter]
     fn thrusts(&self) -> Vec<f64> {
         self.thrusts.clone()
@@ -477,9 +471,8 @@ pub(crate) fn command_of(returned: &Bound<'_, PyAny>) -> PyResult<Command> {
     }
     if let Ok(c) = returned.cast::<RotorThrusts>() {
         let c = c.get();
-        // At most MAX_ROTORS, as `RotorThrusts::new` checked.
         let thrusts = tmav_control::RotorThrusts::new(&c.thrusts)
-            .ok_or_else(|| pyo3::exceptions::PyValueError::new_err("too many rotor thrusts"))?;
+            .expect("at most MAX_ROTORS thrusts, checked when the command was made");
         let flight = FlightCommand::RotorThrusts(thrusts);
         return Ok(with_reel(flight, c.reel_in_speed, Setpoints::default()));
     }

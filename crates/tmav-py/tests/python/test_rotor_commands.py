@@ -4,9 +4,10 @@ attitude control external.
 
 The checks are independent of the simulator's own laws: a hover at ``m g / 8`` a rotor must
 stay put; a step to ``1.1 m g / 8`` a rotor must climb as the closed form of D17's first-order
-motor (speed ``w_c - (w_c - w_0) exp(-t / tau_up)``, thrust ``k w**2``) integrated twice; the
-observed speeds must give the recorded thrusts through ``k w**2``; a rotor failure must show in
-the observed effectiveness after its detection delay.
+motor (speed ``w_c - (w_c - w_0) exp(-t / tau_up)``, thrust ``k w**2``) integrated twice; a
+rotor failure must show in the observed effectiveness after its detection delay. (The replay of
+the built-in allocation to the same bits, and ``k w**2`` of the observed speeds against the
+recorded thrusts, are in ``test_rotors.py``.)
 """
 
 import math
@@ -81,31 +82,6 @@ def test_a_step_in_the_rotor_thrusts_climbs_as_the_first_order_motors_closed_for
     assert expected[-1] > 1.5
     assert np.max(np.abs(result["z"] - expected)) < 1e-7
     assert np.max(np.abs(result["x"])) < 1e-9 and np.max(np.abs(result["y"])) < 1e-9
-
-
-def test_the_observed_rotor_speeds_give_the_recorded_thrusts():
-    """Each observed speed squared times the thrust coefficient is the rotor's recorded thrust
-    at the same instant, to 1e-12 relative (rounding of the square); thrusts that differ by
-    rotor (a roll command) keep the airframe's order."""
-    scenario = rotor_scenario()
-    mass, gravity, k, _ = vehicle_constants(scenario)
-    hover = mass * gravity / 8.0
-    seen = []
-
-    def uneven(observation, target):
-        rotors = observation.rotors
-        assert isinstance(rotors, tmav.RotorsObservation) and rotors.count == 8
-        seen.append((observation.time, rotors.speeds))
-        return tmav.RotorThrusts([hover * (1.0 + 0.01 * i) for i in range(8)])
-
-    simulation = tmav.Simulation(scenario.with_values({"simulation.duration": 0.2}), controller=uneven)
-    result = simulation.run()
-    by_time = {round(time, 9): speeds for time, speeds in seen}
-    for row, time in enumerate(result["t"]):
-        speeds = by_time[round(float(time), 9)]
-        for i, speed in enumerate(speeds):
-            assert k * speed**2 == pytest.approx(result[f"rotor_{i + 1}_thrust"][row], rel=1e-12, abs=0)
-    assert seen[-1][1][7] > seen[-1][1][0]
 
 
 def test_a_failed_rotor_shows_in_the_observation_after_its_detection_delay():
