@@ -13,7 +13,8 @@
 //!   `U = d_dot - L_dot = -kp (T - T_target) - ...`: the tension obeys the same loop as in
 //!   the paper's Figure 4 whatever the vehicle does.
 //! - tension feedback, P or PI, on the measured tension; the integral only runs while the
-//!   tether is taut and the command is not limited (conditional integration).
+//!   tether is taut and the command is not limited (conditional integration), and keeps no
+//!   pay-out while the tether is slack (a snap's would cancel the slack take-up).
 //! - slack take-up: while the measured tension is below `slack_threshold`, the slack
 //!   `max(L - max(d, L_min), 0)` is reeled in at the rate `ks`; it fades as the slack does, so
 //!   the tether meets the vehicle at the small closing speed `kp T_target`.
@@ -382,7 +383,8 @@ impl FeedforwardTensionController {
 
     /// The state after a step of `dt` seconds that applied `command` (computed by
     /// [`Self::command`] from `feedback`). The integral runs only while the tether is taut,
-    /// and while the command is limited only in the direction that relieves the limit.
+    /// and while the command is limited only in the direction that relieves the limit; while
+    /// the tether is slack it keeps no pay-out (it is cut to at most zero).
     #[must_use]
     #[inline]
     pub fn state_after(
@@ -393,7 +395,12 @@ impl FeedforwardTensionController {
         dt: f64,
     ) -> FeedforwardTensionState {
         let mut integral = state.tension_error_integral;
-        if self.config.integral_gain > 0.0 && !command.slack {
+        if command.slack {
+            // A slack tether carries nothing for the integral to relieve: what it holds to pay
+            // out (wound up by a snap) would otherwise cancel the slack take-up and leave the
+            // tether slack for good; what it holds to reel in only helps take it up.
+            integral = integral.min(0.0);
+        } else if self.config.integral_gain > 0.0 {
             let error = self.filtered_tension(state, feedback, dt) - command.tension_target;
             let limited_out = -command.reel_in_speed;
             // The integral adds ki * error * dt to the reel-out speed: only allowed towards

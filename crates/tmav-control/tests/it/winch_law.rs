@@ -80,6 +80,54 @@ fn slack_is_taken_up_in_the_predicted_number_of_steps() {
     );
 }
 
+/// A snap winds the integral up to pay out (here 500 N s, 10 m/s at `ki` = 0.02). Once the
+/// tether is slack the integral keeps no pay-out, so after the first slack step (which still
+/// pays out with it) the slack is taken up exactly as without an integral: the recursion of
+/// the test above, from the slack that step left, gives the count. A frozen integral would
+/// instead hold the slack at `(ki I - kp T*) / ks` = 6.6 m for good.
+#[test]
+fn a_snap_s_wound_up_integral_does_not_keep_the_tether_slack() {
+    let law = law(0.02, UNLIMITED);
+    let c = law.config();
+    let (distance, mut length) = (9.0, 10.0);
+    let mut state = FeedforwardTensionState {
+        tension_error_integral: 500.0,
+        ..FeedforwardTensionState::default()
+    };
+    let feedback_at = |length: f64| WinchFeedback {
+        tension: 0.0,
+        distance,
+        rise: 0.0,
+        distance_rate: 0.0,
+        deployed_length: length,
+        reference_distance: distance,
+    };
+    let first = law.command(&feedback_at(length), &state, DT);
+    assert!(first.slack && first.reel_in_speed < 0.0, "the wound-up integral pays out once");
+    state = law.state_after(&state, &feedback_at(length), &first, DT);
+    length -= first.reel_in_speed * DT;
+    assert_eq!(state.tension_error_integral, 0.0);
+    let s1 = length - distance;
+    let offset = c.proportional_gain * c.setpoint / c.slack_gain;
+    let real_steps = (offset / (s1 + offset)).ln() / (1.0 - c.slack_gain * DT).ln();
+    assert!(
+        (real_steps - real_steps.round()).abs() > 1e-3,
+        "choose other parameters: {real_steps}"
+    );
+    let mut steps = 0;
+    while length > distance {
+        let feedback = feedback_at(length);
+        let command = law.command(&feedback, &state, DT);
+        assert!(command.slack && command.reel_in_speed > 0.0);
+        state = law.state_after(&state, &feedback, &command, DT);
+        assert_eq!(state.tension_error_integral, 0.0);
+        length -= command.reel_in_speed * DT;
+        steps += 1;
+        assert!(steps < 100_000, "the tether stays slack");
+    }
+    assert_eq!(steps, real_steps.ceil() as usize);
+}
+
 /// Runs the law on a linear spring tether `T = k (d - L)` whose far end moves away at
 /// constant speed `v`, with the feedforward measured as `v + bias`; returns the tension
 /// after `steps` steps, started at `T*`.

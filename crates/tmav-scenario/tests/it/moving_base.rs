@@ -276,6 +276,31 @@ fn a_base_faster_than_the_winch_is_a_run_whose_tension_says_so() {
     assert!(at_limit as f64 * dt > 10.0, "the winch at its limit for {} s", at_limit as f64 * dt);
 }
 
+/// A snap does not leave the feedforward winch law slack for good (found with a first version
+/// of the truck fixtures, docs/reproduction.md): truck-follow-aware on a fixed base, the
+/// vehicle started on the ground 2.55 m from the winch with 10 m of tether and its reference
+/// 15.7 m away. It climbs, snaps the tether (measured 694 N) and pays out; the snap's wound-up
+/// integral used to cancel the slack take-up (slack 109.9 s of 110, measured before the fix),
+/// and now the tether is taken up and stays taut: measured slack 3.7 s in all, none after
+/// 4 s. The bounds (a snap above 300 N, no slack from 10 s on, the tension at the end within
+/// the law's 2-12 N band) tell the two apart by far.
+#[test]
+fn a_snap_does_not_leave_the_feedforward_winch_slack() {
+    let mut spec = fixture_spec("truck-follow-aware");
+    spec.name = "snap-then-take-up".into();
+    spec.base = BaseSpec::Fixed;
+    spec.simulation.duration = 40.0;
+    spec.vehicle.initial_position = [-4.07, 0.0, 0.0];
+    let TetherSpec::Viscoelastic(tether) = &mut spec.tether else { panic!("viscoelastic") };
+    tether.initial_length = 10.0;
+    let output = flown(spec);
+    assert!(output.summary.max_tension > 300.0, "no snap: {} N", output.summary.max_tension);
+    let last_slack = output.samples.iter().filter(|s| s.slack).map(|s| s.time).fold(0.0, f64::max);
+    assert!(last_slack < 10.0, "slack at {last_slack} s");
+    let end = output.samples.last().expect("samples");
+    assert!((2.0..=12.0).contains(&end.tension), "tension at the end {} N", end.tension);
+}
+
 /// The columns a moving base adds, checked against the base model itself: the base's state
 /// and the winch from `BaseMotion` at the sample's time, and the base-relative position and
 /// error as the inertial ones turned into the track's axes (lengths kept, and the error's
