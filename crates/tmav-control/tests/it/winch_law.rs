@@ -35,6 +35,31 @@ fn law(integral_gain: f64, limits: WinchLimits) -> FeedforwardTensionController 
         .expect("valid")
 }
 
+/// A slack tether (no tension) of deployed length `length` to a vehicle at rest at `distance`.
+fn at_rest_slack(distance: f64, length: f64) -> WinchFeedback {
+    WinchFeedback {
+        tension: 0.0,
+        distance,
+        rise: 0.0,
+        distance_rate: 0.0,
+        deployed_length: length,
+        reference_distance: distance,
+    }
+}
+
+/// The real-valued step count of the slack take-up recursion below from slack `s0`, checked
+/// to be away from an integer (so that rounding cannot move its ceiling).
+fn take_up_steps(law: &FeedforwardTensionController, s0: f64) -> f64 {
+    let c = law.config();
+    let offset = c.proportional_gain * c.setpoint / c.slack_gain;
+    let real_steps = (offset / (s0 + offset)).ln() / (1.0 - c.slack_gain * DT).ln();
+    assert!(
+        (real_steps - real_steps.round()).abs() > 1e-3,
+        "choose other parameters: {real_steps}"
+    );
+    real_steps
+}
+
 /// A vehicle at rest at distance `d` with slack `s0 = L - d`: while slack the law reels in
 /// at `ks s + kp T*`, so `s_k = (s0 + c)(1 - ks dt)^k - c` with `c = kp T*/ks`, and the tether
 /// is first taut at `k* = ceil(ln(c/(s0 + c)) / ln(1 - ks dt))`. The parameters keep `k*`'s
@@ -45,25 +70,12 @@ fn slack_is_taken_up_in_the_predicted_number_of_steps() {
     let law = law(0.0, UNLIMITED);
     let c = law.config();
     let (distance, mut length) = (9.0, 10.0);
-    let s0 = length - distance;
-    let offset = c.proportional_gain * c.setpoint / c.slack_gain;
-    let real_steps = (offset / (s0 + offset)).ln() / (1.0 - c.slack_gain * DT).ln();
-    assert!(
-        (real_steps - real_steps.round()).abs() > 1e-3,
-        "choose other parameters: {real_steps}"
-    );
+    let real_steps = take_up_steps(&law, length - distance);
     let mut state = FeedforwardTensionState::default();
     let mut steps = 0;
     let mut last_speed = 0.0;
     while length > distance {
-        let feedback = WinchFeedback {
-            tension: 0.0,
-            distance,
-            rise: 0.0,
-            distance_rate: 0.0,
-            deployed_length: length,
-            reference_distance: distance,
-        };
+        let feedback = at_rest_slack(distance, length);
         let command = law.command(&feedback, &state, DT);
         assert!(command.slack && !command.limited);
         state = law.state_after(&state, &feedback, &command, DT);
@@ -88,35 +100,20 @@ fn slack_is_taken_up_in_the_predicted_number_of_steps() {
 #[test]
 fn a_snap_s_wound_up_integral_does_not_keep_the_tether_slack() {
     let law = law(0.02, UNLIMITED);
-    let c = law.config();
     let (distance, mut length) = (9.0, 10.0);
     let mut state = FeedforwardTensionState {
         tension_error_integral: 500.0,
         ..FeedforwardTensionState::default()
     };
-    let feedback_at = |length: f64| WinchFeedback {
-        tension: 0.0,
-        distance,
-        rise: 0.0,
-        distance_rate: 0.0,
-        deployed_length: length,
-        reference_distance: distance,
-    };
-    let first = law.command(&feedback_at(length), &state, DT);
+    let first = law.command(&at_rest_slack(distance, length), &state, DT);
     assert!(first.slack && first.reel_in_speed < 0.0, "the wound-up integral pays out once");
-    state = law.state_after(&state, &feedback_at(length), &first, DT);
+    state = law.state_after(&state, &at_rest_slack(distance, length), &first, DT);
     length -= first.reel_in_speed * DT;
     assert_eq!(state.tension_error_integral, 0.0);
-    let s1 = length - distance;
-    let offset = c.proportional_gain * c.setpoint / c.slack_gain;
-    let real_steps = (offset / (s1 + offset)).ln() / (1.0 - c.slack_gain * DT).ln();
-    assert!(
-        (real_steps - real_steps.round()).abs() > 1e-3,
-        "choose other parameters: {real_steps}"
-    );
+    let real_steps = take_up_steps(&law, length - distance);
     let mut steps = 0;
     while length > distance {
-        let feedback = feedback_at(length);
+        let feedback = at_rest_slack(distance, length);
         let command = law.command(&feedback, &state, DT);
         assert!(command.slack && command.reel_in_speed > 0.0);
         state = law.state_after(&state, &feedback, &command, DT);
