@@ -8,6 +8,7 @@
 use numpy::IntoPyArray;
 use numpy::ndarray::Array2;
 use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
 use pyo3::types::PyDict;
 use tmav_scenario::{RunOutput, TETHER_COLUMNS, TRAJECTORY_COLUMNS, summary_to_json};
 
@@ -70,7 +71,11 @@ impl RunParts {
         for (index, name) in self.names.into_iter().enumerate() {
             columns.set_item(name, block.get_item(index)?)?;
         }
-        let summary = py.import("json")?.call_method1("loads", (self.summary,))?;
+        // Looked up once per process: an import through the interpreter costs more than the
+        // rest of the hand-over.
+        static JSON_LOADS: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+        static RUN_RESULT: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+        let summary = JSON_LOADS.import(py, "json", "loads")?.call1((self.summary,))?;
         let tether = match self.tether {
             None => py.None().into_bound(py),
             Some(tether) => {
@@ -86,7 +91,7 @@ impl RunParts {
                 dict.into_any()
             }
         };
-        let class = py.import("tmav._result")?.getattr("RunResult")?;
+        let class = RUN_RESULT.import(py, "tmav._result", "RunResult")?;
         Ok(class.call1((columns, summary, tether))?.unbind())
     }
 }
