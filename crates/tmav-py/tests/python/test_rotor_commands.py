@@ -4,10 +4,9 @@ attitude control external.
 
 The checks are independent of the simulator's own laws: a hover at ``m g / 8`` a rotor must
 stay put; a step to ``1.1 m g / 8`` a rotor must climb as the closed form of D17's first-order
-motor (speed ``w_c - (w_c - w_0) exp(-t / tau_up)``, thrust ``k w**2``) integrated twice; a
-rotor failure must show in the observed effectiveness after its detection delay. (The replay of
-the built-in allocation to the same bits, and ``k w**2`` of the observed speeds against the
-recorded thrusts, are in ``test_rotors.py``.)
+motor (speed ``w_c - (w_c - w_0) exp(-t / tau_up)``, thrust ``k w**2``) integrated twice. (The
+replay of the built-in allocation to the same bits, ``k w**2`` of the observed speeds against
+the recorded thrusts, a detected failure and the refusals are in ``test_rotors.py``.)
 """
 
 import math
@@ -17,16 +16,15 @@ import pytest
 
 import tmav
 from conftest import FIXTURES
+from test_rotors import rotor_level
 
 
 def rotor_scenario():
     """``paper-free-octocopter`` with the rotors flown by the program, at hover speed at t = 0."""
     document = tmav.Scenario.from_file(FIXTURES / "paper-free-octocopter.json").to_dict()
-    document["position_control"] = {"kind": "external"}
-    document["attitude_control"] = {"kind": "external"}
     document["vehicle"]["rotors"]["initial_speed"] = "hover"
     document["simulation"]["duration"] = 2.0
-    return tmav.Scenario.from_dict(document)
+    return rotor_level(tmav.Scenario.from_dict(document))
 
 
 def vehicle_constants(scenario):
@@ -84,40 +82,9 @@ def test_a_step_in_the_rotor_thrusts_climbs_as_the_first_order_motors_closed_for
     assert np.max(np.abs(result["x"])) < 1e-9 and np.max(np.abs(result["y"])) < 1e-9
 
 
-def test_a_failed_rotor_shows_in_the_observation_after_its_detection_delay():
-    """``hover-free-octocopter-rotor-fail`` fails rotor 1 (effectiveness 0, detected 0.1 s
-    later); moved to t = 0.5 s: the observation reports rotor 1 healthy before 0.6 s and off
-    after it, the others healthy throughout. Exact values: the detection is a switch (the
-    instant at 0.6 s itself is left out: whether 300 steps of 2 ms reach 0.5 + 0.1 is rounding)."""
-    document = tmav.Scenario.from_file(FIXTURES / "hover-free-octocopter-rotor-fail.json").to_dict()
-    document["position_control"] = {"kind": "external"}
-    document["attitude_control"] = {"kind": "external"}
-    document["simulation"]["duration"] = 1.0
-    document["vehicle"]["rotors"]["failures"][0]["time"] = 0.5
-    scenario = tmav.Scenario.from_dict(document)
-    mass, gravity, _, _ = vehicle_constants(scenario)
-    seen = []
-
-    def watch(observation, target):
-        seen.append((observation.time, observation.rotors.effectiveness))
-        return tmav.RotorThrusts([mass * gravity / 8.0] * 8)
-
-    tmav.Simulation(scenario, controller=watch).run()
-    for time, effectiveness in seen:
-        if abs(time - 0.6) > 1e-9:
-            assert effectiveness[0] == (0.0 if time > 0.6 else 1.0), time
-        assert effectiveness[1:] == [1.0] * 7, time
-    assert any(time > 0.6 for time, _ in seen)
-
-
-def test_rotor_commands_that_do_not_fit_are_refused_with_the_reason():
-    scenario = rotor_scenario()
-    four = tmav.Simulation(scenario, controller=lambda o, t: tmav.RotorThrusts([5.0] * 4))
-    with pytest.raises(tmav.SimulationError, match="8"):
-        four.run()
-    with pytest.raises(ValueError, match="at most"):
-        tmav.RotorThrusts([1.0] * 100)
-    # Without an airframe there are no rotors to observe or to command.
+def test_rotor_commands_on_a_vehicle_without_rotors_are_refused():
+    """The count and the limit of 16 are ``test_rotors.py``'s; here, a vehicle modelled by its
+    total thrust has no rotors to observe or to command."""
     free = tmav.Scenario.from_file(FIXTURES / "paper-free.json").to_dict()
     free["position_control"] = {"kind": "external"}
     seen = []
