@@ -326,6 +326,8 @@ impl Waypoints {
 /// One vehicle's environment.
 pub struct HoverEnv {
     task: Arc<HoverTask>,
+    /// `sin(tilt_max)`, the horizontal part of the normal at full action (once, not per step).
+    reach: f64,
     rng: ChaCha8Rng,
     episode: Option<Episode>,
 }
@@ -334,7 +336,8 @@ impl HoverEnv {
     /// An environment for `task` (validated by the caller), not yet reset.
     #[must_use]
     pub fn new(task: Arc<HoverTask>) -> Self {
-        Self { task, rng: ChaCha8Rng::seed_from_u64(0), episode: None }
+        let reach = task.tilt_max.sin();
+        Self { task, reach, rng: ChaCha8Rng::seed_from_u64(0), episode: None }
     }
 
     /// Starts an episode: with `seed`, the random stream starts anew from it; without, it
@@ -403,9 +406,8 @@ impl HoverEnv {
         ];
     }
 
-    /// The command an action asks for (entries clipped to `[-1, 1]`; NaN is refused);
-    /// `reach` is `sin(tilt_max)`, the horizontal part of the normal at full action.
-    fn asked(&self, action: &[f64], plant: &Plant, reach: f64) -> Result<Command, HoverError> {
+    /// The command an action asks for (entries clipped to `[-1, 1]`; NaN is refused).
+    fn asked(&self, action: &[f64], plant: &Plant) -> Result<Command, HoverError> {
         let size = self.task.action_size();
         if action.len() != size {
             return Err(HoverError::new(
@@ -419,6 +421,7 @@ impl HoverEnv {
         let a = |i: usize| action[i].clamp(-1.0, 1.0);
         let range = plant.config().thrust_range;
         let thrust = range.min + 0.5 * (a(0) + 1.0) * (range.max - range.min);
+        let reach = self.reach;
         let horizontal = glam::DVec2::new(a(1), a(2)) * reach;
         let horizontal = if horizontal.length() > reach {
             horizontal * (reach / horizontal.length())
@@ -437,19 +440,13 @@ impl HoverEnv {
     /// One action over `frame_skip` plant steps (fewer when the episode terminates on the
     /// way). Refused before the first reset or after the end of an episode.
     pub fn step(&mut self, action: &[f64]) -> Result<StepOutcome, HoverError> {
-        self.step_with(action, self.task.tilt_max.sin())
-    }
-
-    /// [`HoverEnv::step`] with `sin(tilt_max)` computed by the caller (a batch computes it
-    /// once for all its vehicles).
-    fn step_with(&mut self, action: &[f64], reach: f64) -> Result<StepOutcome, HoverError> {
         let Some(episode) = self.episode.as_ref() else {
             return Err(HoverError::new("", "call reset() before step()"));
         };
         if episode.ended {
             return Err(HoverError::new("", "the episode has ended: call reset()"));
         }
-        let asked = self.asked(action, &episode.plant, reach)?;
+        let asked = self.asked(action, &episode.plant)?;
         // Borrowed apart (no clone of the shared task: its count would be a cache line that
         // every thread of a batch writes).
         let (task, episode) = (&*self.task, self.episode.as_mut().expect("checked above"));
@@ -599,8 +596,7 @@ impl HoverBatch {
     /// go to `rows`.
     pub fn step(&mut self, actions: &[f64], rows: Rows<'_>) -> Result<(), HoverError> {
         // A batch has at least one vehicle (`new`), and they share one task.
-        let (size, reach) =
-            self.envs.first().map_or((0, 0.0), |e| (e.task.action_size(), e.task.tilt_max.sin()));
+        let size = self.envs.first().map_or(0, |e| e.task.action_size());
         if actions.len() != size * self.envs.len() {
             return Err(HoverError::new(
                 "actions",
@@ -616,7 +612,7 @@ impl HoverBatch {
                 env.reset(None)?;
                 Ok(StepOutcome::RESET)
             } else {
-                env.step_with(&actions[i * size..(i + 1) * size], reach)
+                env.step(&actions[i * size..(i + 1) * size])
             }
         })
     }
