@@ -138,24 +138,45 @@ pub fn induced_velocity(hover_induced_velocity: f64, inflow: DiscInflow) -> f64 
     if v_h <= 0.0 {
         return 0.0;
     }
-    // In units of v_h: f(x) = x^2 (e^2 + (a + x)^2) - 1.
-    let a = inflow.axial / v_h;
-    let e = inflow.edgewise / v_h;
-    let f = |x: f64| x * x * (e * e + (a + x) * (a + x)) - 1.0;
-    // f(high) >= 0 and f is increasing above high's bracket partner (see the doc).
-    let high = 1.0 + (-a).max(0.0);
-    let (low, high) = if a >= 0.0 || 8.0 * e * e >= a * a {
-        (0.0, high)
-    } else {
+    let glauert = Glauert { a: inflow.axial / v_h, e: inflow.edgewise / v_h };
+    let (low, high) = glauert.bracket();
+    v_h * increasing_root(|x| glauert.residual(x), low, high, |x| glauert.slope(x))
+}
+
+/// Glauert's equation in units of `v_h`: `f(x) = x^2 (e^2 + (a + x)^2) - 1` with `a = V_a / v_h`,
+/// `e = V_e / v_h`.
+struct Glauert {
+    a: f64,
+    e: f64,
+}
+
+impl Glauert {
+    #[inline]
+    fn residual(&self, x: f64) -> f64 {
+        let (a, e) = (self.a, self.e);
+        x * x * (e * e + (a + x) * (a + x)) - 1.0
+    }
+
+    #[inline]
+    fn slope(&self, x: f64) -> f64 {
+        let (a, e) = (self.a, self.e);
+        2.0 * x * (e * e + (a + x) * (a + x)) + 2.0 * x * x * (a + x)
+    }
+
+    /// `(low, high)` with `f(low) <= 0 <= f(high)` and `f` increasing between them, around the
+    /// largest root (see [`induced_velocity`]).
+    fn bracket(&self) -> (f64, f64) {
+        let (a, e) = (self.a, self.e);
+        let high = 1.0 + (-a).max(0.0);
+        if a >= 0.0 || 8.0 * e * e >= a * a {
+            return (0.0, high);
+        }
         // f' = 0 where 2x^2 + 3ax + a^2 + e^2 = 0: a local maximum at x_max, minimum at x_min.
         let root = (a * a - 8.0 * e * e).sqrt();
         let x_min = (-3.0 * a + root) / 4.0;
         let x_max = (-3.0 * a - root) / 4.0;
-        if f(x_min) <= 0.0 { (x_min, high) } else { (0.0, x_max) }
-    };
-    v_h * increasing_root(f, low, high, |x| {
-        2.0 * x * (e * e + (a + x) * (a + x)) + 2.0 * x * x * (a + x)
-    })
+        if self.residual(x_min) <= 0.0 { (x_min, high) } else { (0.0, x_max) }
+    }
 }
 
 /// The root of `f`, increasing on `[low, high]` with `f(low) <= 0 <= f(high)`, by Newton's
@@ -179,6 +200,12 @@ fn increasing_root(
         }
         let slope = derivative(x);
         let newton = x - value / slope;
+        // Converged: a step within rounding of `x`. Tested before the bracket, since such a
+        // step lands on `high` itself (just set to `x`), which the bracket test refuses, and
+        // bisection would then walk back to the same root from `low` in some fifty halvings.
+        if slope > 0.0 && (newton - x).abs() <= 4.0 * f64::EPSILON * x.abs() {
+            return newton;
+        }
         let next =
             if slope > 0.0 && newton > low && newton < high { newton } else { 0.5 * (low + high) };
         if (next - x).abs() <= 4.0 * f64::EPSILON * x.abs() || high - low <= f64::EPSILON * high {
@@ -188,3 +215,6 @@ fn increasing_root(
     }
     x
 }
+
+#[cfg(test)]
+mod tests;
