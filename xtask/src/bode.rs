@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use tmav_plot::TensionLoopResponse;
 
-use crate::output::write_file;
+use crate::output::{OutputFolder, write_file};
 use crate::run_scenario::{load_all, workspace_root};
 
 /// Points per decade of the response: smooth curves, a CSV of a few hundred rows.
@@ -47,6 +47,7 @@ pub(crate) fn run(file: Option<PathBuf>, out: Option<PathBuf>) -> Result<(), Str
     let mut json_text = serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?;
     json_text.push('\n');
     let out = out.unwrap_or_else(|| root.join("target").join("bode").join(scenario.name()));
+    OutputFolder::prepare(&out).map_err(|e| format!("--out {e}; nothing was written"))?;
     write_file(&out.join("bode.svg"), figure.svg.as_bytes())?;
     write_file(&out.join("bode.csv"), response.to_csv().as_bytes())?;
     write_file(&out.join("bode.json"), json_text.as_bytes())?;

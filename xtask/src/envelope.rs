@@ -3,13 +3,13 @@
 //! to `DIR/<name>/` whole or not at all: `envelope.csv` (every point), `summary.csv` and
 //! `envelope.json` (per wind speed), and `envelope-<k>.svg` (the map at the k-th wind speed).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use tmav_scenario::tmav_envelope::{
-    EnvelopePoint, WindSummary, summarize, write_points_csv, write_summary_csv,
+    Envelope, EnvelopePoint, WindSummary, summarize, write_points_csv, write_summary_csv,
 };
 
-use crate::output::write_run_folder;
+use crate::output::{OutputFolder, write_run_folder};
 use crate::run_scenario::{load_all, workspace_root};
 
 pub(crate) fn run(file: PathBuf, out: Option<PathBuf>) -> Result<(), String> {
@@ -19,13 +19,24 @@ pub(crate) fn run(file: PathBuf, out: Option<PathBuf>) -> Result<(), String> {
             errors.iter().map(|e| format!("{}: {e}", file.display())).collect();
         lines.join("\n")
     })?;
+    let dir = out.unwrap_or_else(|| workspace_root().join("target").join("envelope"));
+    // Before the grid is computed: a file in the way, or a folder that cannot be written.
+    let folder =
+        OutputFolder::prepare(&dir).map_err(|e| format!("--out {e}; nothing was computed"))?;
+    let result = compute_and_write(&envelope, scenario.name(), &dir);
+    folder.remove_if_unused();
+    result
+}
+
+/// Computes the grid and writes `dir/<name>/` whole.
+fn compute_and_write(envelope: &Envelope, name: &str, dir: &Path) -> Result<(), String> {
     let points = envelope.compute();
     let summaries = summarize(&points);
     let mut points_csv = Vec::new();
     write_points_csv(&points, &mut points_csv).map_err(|e| e.to_string())?;
     let mut summary_csv = Vec::new();
     write_summary_csv(&summaries, &mut summary_csv).map_err(|e| e.to_string())?;
-    let json = summary_json(scenario.name(), &points, &summaries)?;
+    let json = summary_json(name, &points, &summaries)?;
     let mut files: Vec<(String, Vec<u8>)> = vec![
         ("envelope.csv".to_owned(), points_csv),
         ("summary.csv".to_owned(), summary_csv),
@@ -33,19 +44,18 @@ pub(crate) fn run(file: PathBuf, out: Option<PathBuf>) -> Result<(), String> {
     ];
     for (k, summary) in summaries.iter().enumerate() {
         let figure =
-            tmav_plot::envelope_map_figure(scenario.name(), k, summary.wind_speed, &points)
+            tmav_plot::envelope_map_figure(name, k, summary.wind_speed, &points)
                 .map_err(|e| format!("envelope-{k}.svg: {e}"))?;
         files.push((figure.file_name, figure.svg.into_bytes()));
     }
-    let dir = out.unwrap_or_else(|| workspace_root().join("target").join("envelope"));
     let borrowed: Vec<(&str, &[u8])> =
         files.iter().map(|(name, bytes)| (name.as_str(), bytes.as_slice())).collect();
-    let folder = write_run_folder(&dir, scenario.name(), &borrowed)?;
+    let folder = write_run_folder(dir, name, &borrowed)?;
     for s in &summaries {
         let highest = s.max_height.map_or("none".to_owned(), |(h, d)| format!("{h} m ({d} m out)"));
         println!(
             "{}: wind {} m/s: {} of {} points feasible, highest {highest}",
-            scenario.name(),
+            name,
             s.wind_speed,
             s.feasible,
             s.points

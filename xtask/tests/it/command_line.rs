@@ -5,7 +5,7 @@ use std::fs;
 
 use crate::short_runs::{arg, short_fixture, xtask_ok};
 use crate::temp_folder::TempFolder;
-use crate::{stderr, stdout, xtask};
+use crate::{fixture, stderr, stdout, xtask};
 
 const COMMANDS: [&str; 10] = [
     "run-scenario",
@@ -140,6 +140,36 @@ fn an_output_folder_that_cannot_be_one_is_refused_before_running() {
         let message = stderr(&output);
         assert!(message.contains(expected) && message.contains("nothing was run"), "{message}");
         assert_eq!(stdout(&output), "", "nothing ran, so nothing is reported");
+    }
+    assert_eq!(fs::read_to_string(&in_the_way).unwrap_or_default(), "a file");
+}
+
+/// `envelope` and `bode` check `--out` as `run-scenario` does: a file in the way, or a folder
+/// below a file, is refused by `--out` with the rule, before the grid is computed or a plot
+/// written (they said "cannot create /x: File exists" before, naming neither `--out` nor the
+/// file in the way).
+#[test]
+fn envelope_and_bode_refuse_an_output_folder_that_cannot_be_one() {
+    let scratch = TempFolder::new("out-check-envelope-bode");
+    let in_the_way = scratch.path().join("in-the-way");
+    fs::write(&in_the_way, "a file").unwrap_or_else(|e| panic!("{e}"));
+    let envelope = fixture("envelopes/envelope-lumped-48v");
+    let bode = fixture("paper-tethered");
+    for (command, file, nothing) in [
+        ("envelope", &envelope, "nothing was computed"),
+        ("bode", &bode, "nothing was written"),
+    ] {
+        for (out, expected) in [
+            (in_the_way.clone(), "is a file, not a folder"),
+            (in_the_way.join("below"), "cannot create the folder"),
+        ] {
+            let output = xtask(&[command, arg(file), "--out", arg(&out)]);
+            assert_eq!(output.status.code(), Some(1), "{command}");
+            let message = stderr(&output);
+            let named = format!("--out {}: {expected}", out.display());
+            assert!(message.contains(&named) && message.contains(nothing), "{command}: {message}");
+            assert_eq!(stdout(&output), "", "{command}: nothing is reported");
+        }
     }
     assert_eq!(fs::read_to_string(&in_the_way).unwrap_or_default(), "a file");
 }
