@@ -43,9 +43,8 @@ fn compute_and_write(envelope: &Envelope, name: &str, dir: &Path) -> Result<(), 
         ("envelope.json".to_owned(), json.into_bytes()),
     ];
     for (k, summary) in summaries.iter().enumerate() {
-        let figure =
-            tmav_plot::envelope_map_figure(name, k, summary.wind_speed, &points)
-                .map_err(|e| format!("envelope-{k}.svg: {e}"))?;
+        let figure = tmav_plot::envelope_map_figure(name, k, summary.wind_speed, &points)
+            .map_err(|e| format!("envelope-{k}.svg: {e}"))?;
         files.push((figure.file_name, figure.svg.into_bytes()));
     }
     let borrowed: Vec<(&str, &[u8])> =
@@ -55,10 +54,7 @@ fn compute_and_write(envelope: &Envelope, name: &str, dir: &Path) -> Result<(), 
         let highest = s.max_height.map_or("none".to_owned(), |(h, d)| format!("{h} m ({d} m out)"));
         println!(
             "{}: wind {} m/s: {} of {} points feasible, highest {highest}",
-            name,
-            s.wind_speed,
-            s.feasible,
-            s.points
+            name, s.wind_speed, s.feasible, s.points
         );
     }
     println!("wrote {}", folder.display());

@@ -155,10 +155,9 @@ fn envelope_and_bode_refuse_an_output_folder_that_cannot_be_one() {
     fs::write(&in_the_way, "a file").unwrap_or_else(|e| panic!("{e}"));
     let envelope = fixture("envelopes/envelope-lumped-48v");
     let bode = fixture("paper-tethered");
-    for (command, file, nothing) in [
-        ("envelope", &envelope, "nothing was computed"),
-        ("bode", &bode, "nothing was written"),
-    ] {
+    for (command, file, nothing) in
+        [("envelope", &envelope, "nothing was computed"), ("bode", &bode, "nothing was written")]
+    {
         for (out, expected) in [
             (in_the_way.clone(), "is a file, not a folder"),
             (in_the_way.join("below"), "cannot create the folder"),
