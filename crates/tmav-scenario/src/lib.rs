@@ -59,6 +59,7 @@ pub use parameters::field_rows;
 pub use run::{run, run_with, run_with_progress};
 pub use scenario::{MAX_NAME_LENGTH, Scenario, parse_spec};
 pub use schema::output::MAX_SAMPLES;
+pub use schema::rotors::MAX_ROTOR_THRUST;
 pub use schema::simulation::MAX_STEPS;
 pub use schema::tether::MAX_DELAY_STEPS;
 pub use spec::ScenarioSpec;

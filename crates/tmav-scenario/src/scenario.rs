@@ -321,8 +321,10 @@ fn rotor_rules(c: &mut Checker, spec: &ScenarioSpec, rotors: &Rotors) {
     // The thrusts of n rotors at their limits add up with rounding: a relative 1e-12 is enough.
     let tolerance = 1e-12 * max;
     if spec.vehicle.thrust_min < min - tolerance || spec.vehicle.thrust_max > max + tolerance {
+        // The path of the end that is out of the rotors' range (thrust_min when both are).
+        let field = if spec.vehicle.thrust_min < min - tolerance { "min" } else { "max" };
         c.fail(
-            "vehicle.thrust_min",
+            format!("vehicle.thrust_{field}"),
             format!(
                 "thrust_min..thrust_max = {}..{} N must lie within what the rotors give, {min}..{max} N",
                 spec.vehicle.thrust_min, spec.vehicle.thrust_max

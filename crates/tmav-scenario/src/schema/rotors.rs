@@ -11,6 +11,12 @@ use tmav_multirotor::{
 use tmav_sim::{RotorFailure, RotorPlant};
 
 use crate::checker::Checker;
+
+/// The largest thrust (N) and torque (N m) a rotor may make at `speed_max`. Far above any
+/// rotor; it keeps the effectiveness matrix's rank test (`det(B B^T)`, eighth powers of
+/// thrust times arm) within f64, which a `thrust_coefficient` of 1e300 overflowed into a
+/// misleading "the rotors cannot control the vehicle".
+pub const MAX_ROTOR_THRUST: f64 = 1e6;
 use crate::tagged::tagged_enum;
 
 /// The vehicle's rotors.
@@ -314,6 +320,17 @@ fn properties(c: &mut Checker, spec: &RotorSpec) -> Option<RotorProperties> {
         );
         return None;
     }
+    let thrust = spec.thrust_coefficient * spec.speed_max * spec.speed_max;
+    let torque = spec.torque_coefficient * spec.speed_max * spec.speed_max;
+    if valid && !(thrust <= MAX_ROTOR_THRUST && torque <= MAX_ROTOR_THRUST) {
+        c.fail(
+            format!("{path}.speed_max"),
+            format!(
+                "the rotor's thrust and torque at speed_max (thrust_coefficient and torque_coefficient times speed_max^2, {thrust:e} N and {torque:e} N m) must be at most {MAX_ROTOR_THRUST:e} (tmav_scenario::MAX_ROTOR_THRUST)"
+            ),
+        );
+        return None;
+    }
     let drag = match &spec.drag {
         RotorDragSpec::None => RotorDrag::None,
         RotorDragSpec::Linear(LinearRotorDragSpec { coefficient }) => {
@@ -338,6 +355,9 @@ fn properties(c: &mut Checker, spec: &RotorSpec) -> Option<RotorProperties> {
 
 fn layout(c: &mut Checker, spec: &LayoutSpec, properties: &RotorProperties) -> Option<Airframe> {
     let path = format!("{PATH}.layout");
+    if !arm_within_bound(c, &path, spec) {
+        return None;
+    }
     let built = match spec {
         LayoutSpec::OctoX(ArmSpec { arm_length }) => Airframe::octo_x(*arm_length, properties),
         LayoutSpec::OctoPlus(ArmSpec { arm_length }) => {
@@ -358,7 +378,7 @@ fn layout(c: &mut Checker, spec: &LayoutSpec, properties: &RotorProperties) -> O
                 .iter()
                 .enumerate()
                 .map(|(i, r)| Rotor {
-                    position_body: c.vector(&format!("{path}.rotors[{i}].position"), r.position),
+                    position_body: c.position(&format!("{path}.rotors[{i}].position"), r.position),
                     thrust_axis_body: c
                         .vector(&format!("{path}.rotors[{i}].thrust_axis"), r.thrust_axis),
                     spin: match r.spin {
@@ -384,8 +404,38 @@ fn airframe_error_path(path: &str, spec: &LayoutSpec, error: &AirframeError) -> 
             format!("{path}.rotors[{index}].position")
         }
         (LayoutSpec::List(_), AirframeError::NoRotors) => format!("{path}.rotors"),
+        (_, AirframeError::ArmLength(_)) => format!("{path}.arm_length"),
+        (_, AirframeError::RotorSeparation(_)) => format!("{path}.separation"),
+        (_, AirframeError::LowerRotorEfficiency(_)) => format!("{path}.lower_efficiency"),
         _ => path.to_owned(),
     }
+}
+
+/// A layout's arm and separation within the divergence check's [`tmav_sim::MAX_POSITION`]
+/// (an arm of 1e308 m overflowed the rank test); the airframe checks the rest of their rules.
+fn arm_within_bound(c: &mut Checker, path: &str, spec: &LayoutSpec) -> bool {
+    let lengths = match spec {
+        LayoutSpec::OctoX(ArmSpec { arm_length })
+        | LayoutSpec::OctoPlus(ArmSpec { arm_length }) => {
+            vec![("arm_length", *arm_length)]
+        }
+        LayoutSpec::CoaxialX8(CoaxialSpec { arm_length, separation, .. }) => {
+            vec![("arm_length", *arm_length), ("separation", *separation)]
+        }
+        LayoutSpec::List(_) => Vec::new(),
+    };
+    let bound = tmav_sim::MAX_POSITION;
+    let mut within = true;
+    for (field, length) in lengths {
+        if length.abs() > bound {
+            c.fail(
+                format!("{path}.{field}"),
+                format!("must be at most {bound:e} m (the divergence check's bound), got {length}"),
+            );
+            within = false;
+        }
+    }
+    within
 }
 
 fn failures(

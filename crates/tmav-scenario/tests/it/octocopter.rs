@@ -241,7 +241,46 @@ fn bad_airframes_and_failures_are_refused_with_the_field_path() {
     refused(ideal, "attitude_control", "rotational dynamics");
     let mut strong = fixture_spec("paper-free-octocopter");
     strong.vehicle.thrust_max = 41.0;
-    refused(strong, "vehicle.thrust_min", "within what the rotors give");
+    refused(strong, "vehicle.thrust_max", "within what the rotors give");
+}
+
+/// A layout's bad numbers are refused at their own field, with the rule: a negative arm at
+/// `layout.arm_length` (it was named `layout` alone), and lengths and rotor strengths so large
+/// that the rank test overflowed (an arm of 1e308 m, or a thrust coefficient of 1e300, were
+/// refused before as rotors that "cannot control the vehicle", with `det = NaN` or 0).
+#[test]
+fn huge_or_negative_rotor_numbers_are_refused_at_their_field() {
+    let octo_x = |arm_length| LayoutSpec::OctoX(tmav_scenario::spec::ArmSpec { arm_length });
+    refused(
+        with_airframe(|a| a.layout = octo_x(-0.3)),
+        "vehicle.rotors.layout.arm_length",
+        "positive",
+    );
+    refused(
+        with_airframe(|a| a.layout = octo_x(1e308)),
+        "vehicle.rotors.layout.arm_length",
+        "at most 1e6 m",
+    );
+    refused(
+        with_airframe(|a| a.rotor.thrust_coefficient = 1e300),
+        "vehicle.rotors.rotor.speed_max",
+        "at most 1e6",
+    );
+    refused(
+        with_airframe(|a| a.rotor.speed_max = 1e300),
+        "vehicle.rotors.rotor.speed_max",
+        "thrust_coefficient and torque_coefficient times speed_max^2",
+    );
+    let far = RotorPlacementSpec {
+        position: [1e300, 0.0, 0.0],
+        thrust_axis: [0.0, 0.0, 1.0],
+        spin: SpinSpec::Clockwise,
+    };
+    refused(
+        with_airframe(|a| a.layout = LayoutSpec::List(RotorListSpec { rotors: vec![far; 4] })),
+        "vehicle.rotors.layout.rotors[0].position[0]",
+        "within +-1e6 m",
+    );
 }
 
 /// Rotors that cannot make a torque about some axis are refused with the reason: all on one
