@@ -270,6 +270,9 @@ pub(crate) fn validate(
     if let Some((offset, ground, ground_name)) = context.winch {
         let lowest = base.lowest_height(offset);
         if lowest < ground {
+            // Huge amplitudes would print as hundreds of digits.
+            let lowest =
+                if lowest.abs() < 1e6 { lowest.to_string() } else { format!("{lowest:e}") };
             c.fail(
                 lowest_path,
                 format!(

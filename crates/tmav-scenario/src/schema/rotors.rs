@@ -430,7 +430,9 @@ fn arm_within_bound(c: &mut Checker, path: &str, spec: &LayoutSpec) -> bool {
         if length.abs() > bound {
             c.fail(
                 format!("{path}.{field}"),
-                format!("must be at most {bound:e} m (the divergence check's bound), got {length}"),
+                format!(
+                    "must be at most {bound:e} m (the divergence check's bound), got {length:e}"
+                ),
             );
             within = false;
         }

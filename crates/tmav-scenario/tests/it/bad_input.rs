@@ -553,6 +553,19 @@ fn ship_waves_that_put_the_winch_below_the_ground() {
     refused(|v| insert(v, "", "base", ship.clone()), "base.waves", &["below", "ground"]);
 }
 
+/// A heave of 1e300 m is refused like any other, its lowest height written in scientific form
+/// (it printed as a 300-digit number before).
+#[test]
+fn huge_waves_are_refused_with_a_readable_height() {
+    let heave = json!([{"amplitude": 1e300, "angular_frequency": 0.8, "phase_deg": 0.0}]);
+    let ship = json!({
+        "kind": "ship", "position": [0.0, 0.0, 0.0], "heading_deg": 0.0, "speed": 0.0,
+        "waves": {"kind": "listed", "surge": [], "sway": [], "heave": heave, "roll": [],
+                  "pitch": [], "yaw": []}
+    });
+    refused(|v| insert(v, "", "base", ship.clone()), "base.waves", &["z = -1e300 m", "below"]);
+}
+
 #[test]
 fn acceleration_feedforward_to_the_paper_law() {
     refused(

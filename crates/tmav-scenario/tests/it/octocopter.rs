@@ -259,7 +259,7 @@ fn huge_or_negative_rotor_numbers_are_refused_at_their_field() {
     refused(
         with_airframe(|a| a.layout = octo_x(1e308)),
         "vehicle.rotors.layout.arm_length",
-        "at most 1e6 m",
+        "at most 1e6 m (the divergence check's bound), got 1e308",
     );
     refused(
         with_airframe(|a| a.rotor.thrust_coefficient = 1e300),
