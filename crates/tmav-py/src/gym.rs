@@ -44,26 +44,53 @@ fn task(
         })?;
         parsed.push(Variation::Uniform { path, low, high });
     }
-    let get = |name: &str| -> PyResult<Bound<'_, PyAny>> {
-        settings.get_item(name)?.ok_or_else(|| {
-            pyo3::exceptions::PyKeyError::new_err(format!("missing setting {name:?}"))
-        })
-    };
+    let whole = |name: &str| setting::<usize>(py, settings, name, "a whole number, at least 1");
+    let number = |name: &str| setting::<f64>(py, settings, name, "a number");
+    let tilt_max_deg = number("tilt_max_deg")?;
+    if !(tilt_max_deg > 0.0 && tilt_max_deg < 90.0) {
+        return Err(hover_error(
+            py,
+            HoverError {
+                path: "tilt_max_deg".into(),
+                rule: format!("must lie strictly between 0 and 90 degrees, got {tilt_max_deg}"),
+            },
+        ));
+    }
     let task = HoverTask {
         document,
         variations: parsed,
-        frame_skip: get("frame_skip")?.extract()?,
-        max_episode_steps: get("max_episode_steps")?.extract()?,
-        tilt_max: get("tilt_max_deg")?.extract::<f64>()?.to_radians(),
-        max_reel_speed: get("max_reel_speed")?.extract()?,
-        max_distance: get("max_distance")?.extract()?,
-        crash_height: get("crash_height")?.extract()?,
-        tension_limit: get("tension_limit")?.extract()?,
-        slack_penalty: get("slack_penalty")?.extract()?,
-        termination_penalty: get("termination_penalty")?.extract()?,
+        frame_skip: whole("frame_skip")?,
+        max_episode_steps: whole("max_episode_steps")?,
+        tilt_max: tilt_max_deg.to_radians(),
+        max_reel_speed: setting(py, settings, "max_reel_speed", "a number or None")?,
+        max_distance: number("max_distance")?,
+        crash_height: number("crash_height")?,
+        tension_limit: number("tension_limit")?,
+        slack_penalty: number("slack_penalty")?,
+        termination_penalty: number("termination_penalty")?,
     };
     task.validate().map_err(|e| hover_error(py, e))?;
     Ok(Arc::new(task))
+}
+
+/// The setting `name`, which must be `kind` (a wrong type or a negative whole number is
+/// refused naming the setting, as a value out of its range is by the task's validation).
+fn setting<'py, T: for<'a> FromPyObject<'a, 'py>>(
+    py: Python<'py>,
+    settings: &Bound<'py, PyDict>,
+    name: &str,
+    kind: &str,
+) -> PyResult<T> {
+    let value = settings.get_item(name)?.ok_or_else(|| {
+        pyo3::exceptions::PyKeyError::new_err(format!("missing setting {name:?}"))
+    })?;
+    value.extract().map_err(|_| {
+        let got = value.repr().map_or_else(|_| "?".to_owned(), |r| r.to_string());
+        hover_error(
+            py,
+            HoverError { path: name.into(), rule: format!("must be {kind}, got {got}") },
+        )
+    })
 }
 
 /// One vehicle of the hover task.
@@ -248,15 +275,17 @@ impl PyHoverBatch {
         self.count
     }
 
-    /// Resets every vehicle (`seeds[i]` for vehicle `i`, `None` to go on) and returns the
-    /// observations.
+    /// Resets every vehicle (`seeds[i]` for vehicle `i`, `None` to go on), or those whose
+    /// `mask` entry is true, and returns the observations (the others' current ones).
+    #[pyo3(signature = (seeds, mask = None))]
     fn reset<'py>(
         &mut self,
         py: Python<'py>,
         seeds: Vec<Option<u64>>,
+        mask: Option<Vec<bool>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let (count, batch) = (self.count, self.batch());
-        Ok(step_arrays(py, count, |rows| batch.reset(&seeds, rows))?.0)
+        Ok(step_arrays(py, count, |rows| batch.reset(&seeds, mask.as_deref(), rows))?.0)
     }
 
     /// One step of every vehicle (`actions`: float32 or float64, shape

@@ -220,18 +220,34 @@ impl HoverTask {
             return Err(HoverError::new("max_episode_steps", "must be at least 1"));
         }
         for variation in &self.variations {
-            if let Variation::Uniform { path, low, high } = variation
-                && !(low.is_finite() && high.is_finite() && low <= high)
-            {
-                return Err(HoverError::new(
-                    path.as_str(),
-                    format!("the range must be finite with low <= high, got [{low}, {high}]"),
-                ));
+            if let Variation::Uniform { path, low, high } = variation {
+                self.check_uniform(path, *low, *high)?;
             }
         }
         let probes: Vec<f64> = self.variations.iter().map(Variation::probe).collect();
         let scenario = self.scenario_with(&probes)?;
         self.suits(&scenario)
+    }
+
+    /// A uniform draw's range, and that its field takes fractions: an integer field (a seed,
+    /// a count) would refuse the draws at the first reset, so it is refused here.
+    fn check_uniform(&self, path: &str, low: f64, high: f64) -> Result<(), HoverError> {
+        if !(low.is_finite() && high.is_finite() && low <= high) {
+            return Err(HoverError::new(
+                path,
+                format!("the range must be finite with low <= high, got [{low}, {high}]"),
+            ));
+        }
+        let integer = tmav_sweep::FieldPath::parse(path)
+            .and_then(|p| p.holds_integer(&self.document))
+            .map_err(|rule| HoverError::new(path, rule))?;
+        if integer {
+            return Err(HoverError::new(
+                path,
+                "is a whole-number field, so a uniform draw (low, high) cannot set it: map it to \"seed\" for a whole number in [0, 2^32)",
+            ));
+        }
+        Ok(())
     }
 
     /// The action's length.
@@ -574,27 +590,56 @@ impl HoverBatch {
     }
 
     /// Resets every vehicle, vehicle `i` with `seeds[i]` (`None`: its stream goes on), and
-    /// writes the first observations (and zero rewards) to `rows`.
-    pub fn reset(&mut self, seeds: &[Option<u64>], rows: Rows<'_>) -> Result<(), HoverError> {
-        if seeds.len() != self.envs.len() {
+    /// writes the first observations (and zero rewards) to `rows`. With `mask`, only the
+    /// vehicles whose entry is true are reset; the others go on, and their rows get their
+    /// current observations.
+    pub fn reset(
+        &mut self,
+        seeds: &[Option<u64>],
+        mask: Option<&[bool]>,
+        rows: Rows<'_>,
+    ) -> Result<(), HoverError> {
+        let count = self.envs.len();
+        for (name, length) in [("seed", Some(seeds.len())), ("reset_mask", mask.map(<[bool]>::len))]
+        {
+            if let Some(length) = length
+                && length != count
+            {
+                return Err(HoverError::new(
+                    name,
+                    format!("needs one entry per environment ({count}), got {length}"),
+                ));
+            }
+        }
+        if let Some(i) = mask.and_then(|m| {
+            m.iter().zip(&self.envs).position(|(&reset, env)| !reset && env.episode.is_none())
+        }) {
             return Err(HoverError::new(
-                "seed",
-                format!(
-                    "needs one seed per environment ({}), got {}",
-                    self.envs.len(),
-                    seeds.len()
-                ),
+                format!("reset_mask[{i}]"),
+                "is false for an environment that was never reset: reset every one first",
             ));
         }
         self.each_vehicle(rows, |env, i| {
-            env.reset(seeds[i])?;
+            if mask.is_none_or(|m| m[i]) {
+                env.reset(seeds[i])?;
+            }
             Ok(StepOutcome::RESET)
         })
+    }
+
+    /// Whether every vehicle has been reset at least once (a batch steps only then).
+    #[must_use]
+    pub fn started(&self) -> bool {
+        self.envs.iter().all(|e| e.episode.is_some())
     }
 
     /// One step of every vehicle (`actions` holds one action after the other); the results
     /// go to `rows`.
     pub fn step(&mut self, actions: &[f64], rows: Rows<'_>) -> Result<(), HoverError> {
+        if !self.started() {
+            // Otherwise the autoreset would start them from the unseeded stream.
+            return Err(HoverError::new("", "call reset() before step()"));
+        }
         // A batch has at least one vehicle (`new`), and they share one task.
         let size = self.envs.first().map_or(0, |e| e.task.action_size());
         if actions.len() != size * self.envs.len() {

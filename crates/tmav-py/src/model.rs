@@ -3,7 +3,7 @@
 //! frequency response, the closed tension loop under eq. 25, and gain design from overshoot
 //! and peak time. Each wraps the Rust function the simulation uses.
 
-use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1};
+use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArrayLike1, PyArrayLikeDyn, PyArrayMethods};
 use pyo3::prelude::*;
 use tmav_plot::TensionLoopResponse;
 use tmav_tether::{Complex64, TetherMaterial, ViscoelasticCoefficients};
@@ -94,7 +94,8 @@ pub(crate) struct PyTetherCoefficients {
     coefficients: ViscoelasticCoefficients,
 }
 
-/// `f` of each element of `values`, a float or a 1-D array.
+/// `f` of each element of `values`, a float or anything NumPy reads as an array of floats
+/// (a list, an integer array, any shape; the result has its shape).
 fn elementwise<'py>(
     py: Python<'py>,
     values: &Bound<'py, PyAny>,
@@ -103,9 +104,39 @@ fn elementwise<'py>(
     if let Ok(x) = values.extract::<f64>() {
         return Ok(f(x).into_pyobject(py)?.into_any());
     }
-    let array: PyReadonlyArray1<'_, f64> = values.extract()?;
-    let out: Vec<f64> = array.as_array().iter().map(|&x| f(x)).collect();
-    Ok(out.into_pyarray(py).into_any())
+    let array: PyArrayLikeDyn<'py, f64, AllowTypeChange> = values.extract()?;
+    Ok(array.as_array().mapv(f).into_pyarray(py).into_any())
+}
+
+/// `G(s)` where it is a finite number: refused at its poles (it is infinite there) and for
+/// an `s` that is not finite; for an `|s|` so large that the direct formula overflows (near
+/// 1e154), the same `G` as `(kb / s) (1 - (kb / da) / (s + (ka + kb) / da))`, divided
+/// without overflow. `name` is the argument's, for the message.
+fn transfer_at(c: &ViscoelasticCoefficients, s: Complex64, name: &str) -> PyResult<Complex64> {
+    if !(s.re.is_finite() && s.im.is_finite()) {
+        return Err(value_error(format!("{name} must be finite, got {s}")));
+    }
+    let (_, poles) = c.zeros_and_poles();
+    if poles.iter().any(|&p| s == Complex64::new(p, 0.0)) {
+        return Err(value_error(format!(
+            "{name} = {s} is a pole of G(s) (poles 0 and -(ka + kb)/da = {}): G is infinite there",
+            poles[1]
+        )));
+    }
+    let direct = c.transfer_function(s);
+    if direct.is_finite() {
+        return Ok(direct);
+    }
+    let kb = Complex64::new(c.kb, 0.0);
+    let relaxed = Complex64::new(c.kb / c.da, 0.0).fdiv(s + (c.ka + c.kb) / c.da);
+    let g = kb.fdiv(s) * (1.0 - relaxed);
+    if g.is_finite() {
+        Ok(g)
+    } else {
+        Err(value_error(format!(
+            "{name} = {s} is so close to a pole of G(s) that G overflows a double"
+        )))
+    }
 }
 
 #[pymethods]
@@ -149,8 +180,16 @@ impl PyTetherCoefficients {
         elongation: &Bound<'py, PyAny>,
         inner: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
+        if !inner.is_finite() {
+            return Err(value_error(format!("inner must be finite, got {inner}")));
+        }
         let c = self.coefficients;
-        elementwise(py, elongation, |delta| c.tension(delta, inner))
+        // NaN in, NaN out (as NumPy's functions do), not the zero of a slack tether.
+        elementwise(
+            py,
+            elongation,
+            |delta| if delta.is_nan() { delta } else { c.tension(delta, inner) },
+        )
     }
 
     /// The stiffness at rest, `ka kb / (ka + kb)`, N/m.
@@ -171,24 +210,33 @@ impl PyTetherCoefficients {
         self.coefficients.relaxation_time()
     }
 
-    /// `G(s)` at complex `s` (N per m/s).
-    fn transfer_function(&self, s: Complex64) -> Complex64 {
-        self.coefficients.transfer_function(s)
+    /// `G(s)` at complex `s` (N per m/s); refused at a pole of `G` and for a non-finite `s`.
+    fn transfer_function(&self, s: Complex64) -> PyResult<Complex64> {
+        transfer_at(&self.coefficients, s, "s")
     }
 
-    /// `G(j w)` at each angular frequency of `angular_frequency` (rad/s), a complex array.
+    /// `G(j w)` at each angular frequency of `angular_frequency` (rad/s; an array or a
+    /// list), a complex array; refused at `w = 0` (the pole of `G` at the origin) and for a
+    /// non-finite `w`, naming its index.
     fn frequency_response<'py>(
         &self,
         py: Python<'py>,
-        angular_frequency: PyReadonlyArray1<'py, f64>,
-    ) -> Bound<'py, PyArray1<Complex64>> {
+        angular_frequency: PyArrayLike1<'py, f64, AllowTypeChange>,
+    ) -> PyResult<Bound<'py, PyArray1<Complex64>>> {
         let c = self.coefficients;
-        let out: Vec<Complex64> = angular_frequency
+        let out = angular_frequency
             .as_array()
             .iter()
-            .map(|&w| c.transfer_function(Complex64::new(0.0, w)))
-            .collect();
-        out.into_pyarray(py)
+            .enumerate()
+            .map(|(i, &w)| {
+                transfer_at(
+                    &c,
+                    Complex64::new(0.0, w),
+                    &format!("angular_frequency[{i}] (s = j w)"),
+                )
+            })
+            .collect::<PyResult<Vec<Complex64>>>()?;
+        Ok(out.into_pyarray(py))
     }
 
     /// Zeros of `G`, rad/s: `[-ka/da]`.
@@ -258,9 +306,31 @@ impl PyTensionLoop {
         self.response.closed_loop_zeros()
     }
 
-    /// `H` at complex `s`.
-    fn transfer_function(&self, s: Complex64) -> Complex64 {
-        self.response.closed_loop(s)
+    /// `H` at complex `s`: 1 at a pole of `G` (the limit of `kp G / (1 + kp G)`); refused for
+    /// a non-finite `s` and where `H` is infinite (its poles).
+    fn transfer_function(&self, s: Complex64) -> PyResult<Complex64> {
+        if !(s.re.is_finite() && s.im.is_finite()) {
+            return Err(value_error(format!("s must be finite, got {s}")));
+        }
+        let (_, poles) = self.response.coefficients.zeros_and_poles();
+        if poles.iter().any(|&p| s == Complex64::new(p, 0.0)) {
+            return Ok(Complex64::new(1.0, 0.0));
+        }
+        let h = self.response.closed_loop(s);
+        if h.is_finite() {
+            return Ok(h);
+        }
+        // A huge |s| overflows G's direct formula: H from G evaluated without overflow.
+        let loop_gain = transfer_at(&self.response.coefficients, s, "s")? * self.response.gain;
+        let h = loop_gain.fdiv(loop_gain + 1.0);
+        if h.is_finite() {
+            Ok(h)
+        } else {
+            Err(value_error(format!(
+                "s = {s} is a pole of H(s) ({:?}) or so close to one that H overflows",
+                self.response.closed_loop_poles()
+            )))
+        }
     }
 
     /// The grid's angular frequencies, rad/s.

@@ -54,11 +54,33 @@ pub(crate) fn run(py: Python<'_>, scenario: PyRef<'_, PyScenario>) -> PyResult<P
 #[pyo3(signature = (scenarios, threads = None))]
 pub(crate) fn run_many(
     py: Python<'_>,
-    scenarios: Vec<PyRef<'_, PyScenario>>,
-    threads: Option<usize>,
+    scenarios: &Bound<'_, PyAny>,
+    threads: Option<i64>,
 ) -> PyResult<Vec<Py<PyAny>>> {
+    let threads = threads
+        .map(|n| usize::try_from(n).ok().filter(|&n| n > 0).ok_or(n))
+        .transpose()
+        .map_err(|n| {
+            pyo3::exceptions::PyValueError::new_err(format!(
+                "threads must be at least 1 (or None for one per core), got {n}"
+            ))
+        })?;
     let pool = crate::hover::thread_pool(threads)
         .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
+    // Any iterable of scenarios (a list, a generator).
+    let scenarios = scenarios
+        .try_iter()?
+        .enumerate()
+        .map(|(index, item)| {
+            let item = item?;
+            item.extract::<PyRef<'_, PyScenario>>().map_err(|_| {
+                let kind = item.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string());
+                pyo3::exceptions::PyTypeError::new_err(format!(
+                    "scenarios[{index}] must be a tmav.Scenario, got {kind}"
+                ))
+            })
+        })
+        .collect::<PyResult<Vec<_>>>()?;
     let borrowed: Vec<&Scenario> = scenarios.iter().map(|s| &s.scenario).collect();
     let outcomes: Vec<Result<RunParts, Failure>> =
         py.detach(|| pool.install(|| borrowed.par_iter().map(|s| run_one(s)).collect()));

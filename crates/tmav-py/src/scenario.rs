@@ -60,6 +60,12 @@ impl PyScenario {
     /// NumPy numbers and arrays in it are taken as the numbers and lists they hold.
     #[staticmethod]
     fn from_dict(py: Python<'_>, document: &Bound<'_, PyAny>) -> PyResult<Self> {
+        if !document.is_instance_of::<PyDict>() {
+            return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                "document must be a dict shaped like the scenario file (as to_dict() returns it), got {}",
+                document.get_type().name()?
+            )));
+        }
         let json = py.import("json")?;
         let kwargs = pyo3::types::PyDict::new(py);
         kwargs.set_item("default", py.import("tmav._convert")?.getattr("json_default")?)?;
@@ -85,7 +91,13 @@ impl PyScenario {
         let mut document = self.document()?;
         for (path, value) in values.iter() {
             let path: String = path.extract()?;
-            let number: f64 = value.extract().map_err(|_| {
+            // A bool is an int to Python but not a number to a scenario file.
+            let number = if value.is_instance_of::<pyo3::types::PyBool>() {
+                None
+            } else {
+                value.extract::<f64>().ok()
+            };
+            let number = number.ok_or_else(|| {
                 scenario_error(
                     py,
                     &[(path.clone(), format!("must be set to a number, got {value}"))],
@@ -152,6 +164,22 @@ impl PyScenario {
     #[getter]
     fn tension_setpoint(&self) -> Option<f64> {
         self.scenario.tension_setpoint()
+    }
+
+    /// Pickles as its JSON text (`Scenario.from_json` rebuilds it), so that a scenario goes
+    /// to `multiprocessing` workers and into `copy.deepcopy`.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        Ok((py.get_type::<Self>().getattr("from_json")?, (self.to_json()?,)))
+    }
+
+    /// The scenario itself: it is immutable.
+    fn __copy__(slf: Py<Self>) -> Py<Self> {
+        slf
+    }
+
+    /// The scenario itself: it is immutable.
+    fn __deepcopy__(slf: Py<Self>, _memo: &Bound<'_, PyAny>) -> Py<Self> {
+        slf
     }
 
     fn __eq__(&self, other: &Self) -> bool {

@@ -166,7 +166,29 @@ struct State {
     recording: Recording,
     /// `None` once finished (until `reset`).
     stepping: Option<Stepping>,
+    /// What could be read when it finished (`Some` exactly while `stepping` is `None`).
+    ended: Option<Ended>,
     result: Option<Py<PyAny>>,
+}
+
+/// What a finished simulation still shows: its state at the end.
+struct Ended {
+    observation: Observation,
+    steps_done: usize,
+    rotor_commands: Option<Vec<f64>>,
+    rotor_thrusts: Option<Vec<f64>>,
+}
+
+impl Ended {
+    fn of(stepping: &Stepping) -> Self {
+        let record = stepping.plant().rotor_record();
+        Self {
+            observation: *stepping.observation(),
+            steps_done: stepping.steps_done(),
+            rotor_commands: record.map(|(commanded, _, _)| commanded.to_vec()),
+            rotor_thrusts: record.map(|(_, thrusts, _)| thrusts.to_vec()),
+        }
+    }
 }
 
 /// Steps between two checks for Ctrl-C in `run` (a few milliseconds of flight).
@@ -218,6 +240,13 @@ impl PySimulation {
 }
 
 impl State {
+    /// What it ended in, once finished.
+    fn ended(&self) -> PyResult<&Ended> {
+        self.ended.as_ref().ok_or_else(|| {
+            pyo3::exceptions::PyRuntimeError::new_err("the simulation has neither run nor ended")
+        })
+    }
+
     fn stepping(&mut self) -> PyResult<&mut Stepping> {
         self.stepping.as_mut().ok_or_else(|| {
             pyo3::exceptions::PyRuntimeError::new_err(
@@ -291,6 +320,7 @@ impl PySimulation {
             controller,
             recording,
             stepping: None,
+            ended: None,
             result: None,
         };
         state.stepping = Some(build(py, &state)?);
@@ -300,7 +330,12 @@ impl PySimulation {
     /// One control step (or `count` of them, fewer at the end). A run that stops raises
     /// `tmav.SimulationError` (`tmav.ControllerError` when the controller failed).
     #[pyo3(signature = (count = 1))]
-    fn step(&mut self, py: Python<'_>, count: usize) -> PyResult<()> {
+    fn step(&mut self, py: Python<'_>, count: i64) -> PyResult<()> {
+        let count = usize::try_from(count).map_err(|_| {
+            pyo3::exceptions::PyValueError::new_err(format!(
+                "count must be a whole number of steps, at least 0, got {count}"
+            ))
+        })?;
         self.state().advance(py, count)
     }
 
@@ -319,6 +354,7 @@ impl PySimulation {
                 pyo3::exceptions::PyRuntimeError::new_err("the simulation is finished")
             });
         };
+        state.ended = Some(Ended::of(&stepping));
         let result = RunParts::of(&stepping.finish()).into_python(py)?;
         state.result = Some(result.clone_ref(py));
         Ok(result)
@@ -335,6 +371,7 @@ impl PySimulation {
     fn reset(&mut self, py: Python<'_>) -> PyResult<()> {
         let state = self.state();
         state.result = None;
+        state.ended = None;
         match &mut state.stepping {
             Some(stepping) => stepping.reset(),
             None => {
@@ -352,10 +389,14 @@ impl PySimulation {
         Ok(())
     }
 
-    /// The current time, s.
+    /// The current time, s (once finished, the time it ended at).
     #[getter]
     fn time(&mut self) -> PyResult<f64> {
-        Ok(self.state().stepping()?.observation().time)
+        let state = self.state();
+        match &state.stepping {
+            Some(stepping) => Ok(stepping.observation().time),
+            None => Ok(state.ended()?.observation.time),
+        }
     }
 
     /// Whether the run has reached its end (or stopped, or is finished).
@@ -367,7 +408,11 @@ impl PySimulation {
     /// Steps done.
     #[getter]
     fn steps_done(&mut self) -> PyResult<usize> {
-        Ok(self.state().stepping()?.steps_done())
+        let state = self.state();
+        match &state.stepping {
+            Some(stepping) => Ok(stepping.steps_done()),
+            None => Ok(state.ended()?.steps_done),
+        }
     }
 
     /// Steps to run in all.
@@ -381,8 +426,13 @@ impl PySimulation {
     /// `RotorThrusts`); zeros before the first step, `None` without rotors.
     #[getter]
     fn rotor_commands(&mut self) -> PyResult<Option<Vec<f64>>> {
-        let plant = self.state().stepping()?.plant();
-        Ok(plant.rotor_record().map(|(commanded, _, _)| commanded.to_vec()))
+        let state = self.state();
+        match &state.stepping {
+            Some(stepping) => {
+                Ok(stepping.plant().rotor_record().map(|(commanded, _, _)| commanded.to_vec()))
+            }
+            None => Ok(state.ended()?.rotor_commands.clone()),
+        }
     }
 
     /// The rotors' actual thrusts at the start of the last step (N, `effectiveness kT w^2`
@@ -390,21 +440,36 @@ impl PySimulation {
     /// `None` without rotors.
     #[getter]
     fn rotor_thrusts(&mut self) -> PyResult<Option<Vec<f64>>> {
-        let plant = self.state().stepping()?.plant();
-        Ok(plant.rotor_record().map(|(_, thrusts, _)| thrusts.to_vec()))
+        let state = self.state();
+        match &state.stepping {
+            Some(stepping) => {
+                Ok(stepping.plant().rotor_record().map(|(_, thrusts, _)| thrusts.to_vec()))
+            }
+            None => Ok(state.ended()?.rotor_thrusts.clone()),
+        }
     }
 
     /// What the controllers see now.
     #[getter]
     fn observation(&mut self) -> PyResult<PyObservation> {
-        Ok(PyObservation { observation: *self.state().stepping()?.observation() })
+        let state = self.state();
+        let observation = match &state.stepping {
+            Some(stepping) => *stepping.observation(),
+            None => state.ended()?.observation,
+        };
+        Ok(PyObservation { observation })
     }
 
     fn __repr__(&mut self) -> String {
         let state = self.state();
-        let time = state.stepping.as_ref().map_or(f64::NAN, |s| s.observation().time);
+        let (time, finished) = match (&state.stepping, &state.ended) {
+            (Some(stepping), _) => (stepping.observation().time, ""),
+            (None, ended) => {
+                (ended.as_ref().map_or(f64::NAN, |e| e.observation.time), ", finished")
+            }
+        };
         format!(
-            "Simulation({:?}, time={time} s, n_steps={})",
+            "Simulation({:?}, time={time} s, n_steps={}{finished})",
             state.scenario.name(),
             state.scenario.n_steps()
         )

@@ -112,6 +112,12 @@ impl FieldPath {
         }
     }
 
+    /// Whether the path names an integer in `document` (a whole-number field of a document
+    /// serialised from a scenario: a seed, a count), or why it names no number.
+    pub fn holds_integer(&self, document: &Value) -> Result<bool, String> {
+        Ok(self.number_kind(document)? == NumberKind::Integer)
+    }
+
     /// The value at this path, or why there is none.
     fn lookup<'a>(&self, document: &'a Value) -> Result<&'a Value, String> {
         let mut here = document;

@@ -30,11 +30,13 @@ vehicle ``i`` is seeded ``s + i`` and autoresets on the next step (Gymnasium's `
 mode), so it equals single environments stepped one by one.
 """
 
+import numbers
 from typing import Any, Dict, List, Optional, Sequence, Union
 
 import gymnasium
 import numpy as np
 from gymnasium import spaces
+from gymnasium.error import ResetNeeded
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
@@ -66,6 +68,10 @@ DEFAULT_SETTINGS: Dict[str, Any] = {
 }
 
 
+#: Seeds are whole numbers in [0, SEED_END): the random streams take 64-bit seeds.
+SEED_END = 2**64
+
+
 def _task(scenario, variations, settings):
     unknown = set(settings) - set(DEFAULT_SETTINGS)
     if unknown:
@@ -78,7 +84,61 @@ def _task(scenario, variations, settings):
             variations = DEFAULT_VARIATIONS
     elif isinstance(scenario, dict):
         scenario = tmav.Scenario.from_dict(scenario)
+    elif not isinstance(scenario, tmav.Scenario):
+        raise TypeError(
+            f"scenario must be a tmav.Scenario, its dict or None, got {type(scenario).__name__}"
+        )
+    if variations is not None and not isinstance(variations, dict):
+        raise TypeError(
+            'variations must be a dict of field path to (low, high) or "seed", '
+            f"got {type(variations).__name__}"
+        )
     return scenario, dict(variations or {}), {**DEFAULT_SETTINGS, **settings}
+
+
+def _refused(path: str, rule: str) -> tmav.ScenarioError:
+    """``tmav.ScenarioError`` for ``path``, with its ``path``, ``rule`` and ``errors``."""
+    error = tmav.ScenarioError(f"{path}: {rule}")
+    error.path, error.rule, error.errors = path, rule, [(path, rule)]
+    return error
+
+
+def _check_render_mode(render_mode) -> None:
+    if render_mode is not None:
+        raise ValueError(
+            f"render_mode must be None: the environment does not render (its metadata's "
+            f"render_modes is empty), got {render_mode!r}"
+        )
+
+
+def _whole(name: str, value, minimum: int) -> int:
+    """``value`` as a whole number of at least ``minimum``, or the error naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be a whole number, got {type(value).__name__}")
+    if not minimum <= value:
+        raise _refused(name, f"must be at least {minimum}, got {value}")
+    return int(value)
+
+
+def _seed(name: str, value) -> Optional[int]:
+    """A seed as the Rust streams take it: None, or a whole number in [0, 2**64)."""
+    if value is None:
+        return None
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be a whole number or None, got {type(value).__name__}")
+    if not 0 <= value < SEED_END:
+        raise ValueError(f"{name} must lie in [0, 2**64), got {value}")
+    return int(value)
+
+
+def _real_actions(actions, shape) -> np.ndarray:
+    """``actions`` as an array of real numbers of ``shape`` (its own dtype), or the error."""
+    actions = np.asarray(actions)
+    if actions.dtype.kind not in "biuf":
+        raise TypeError(f"actions must be real numbers, got dtype {actions.dtype}")
+    if actions.shape != shape:
+        raise ValueError(f"actions must have shape {shape}, got {actions.shape}")
+    return actions
 
 
 def _observation_space() -> spaces.Box:
@@ -103,6 +163,7 @@ class TetheredHoverEnv(gymnasium.Env):
     metadata = {"render_modes": [], "render_fps": 50}
 
     def __init__(self, scenario=None, variations=None, render_mode=None, **settings):
+        _check_render_mode(render_mode)
         scenario, variations, settings = _task(scenario, variations, settings)
         self._core = _core.HoverEnv(scenario, variations, settings)
         self.observation_space = _observation_space()
@@ -111,6 +172,7 @@ class TetheredHoverEnv(gymnasium.Env):
         self._seeded = False
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
+        _seed("seed", seed)
         super().reset(seed=seed)
         if seed is None and not self._seeded:
             seed = int(self.np_random.integers(0, 2**63))
@@ -120,8 +182,14 @@ class TetheredHoverEnv(gymnasium.Env):
         return observation, {"time": 0.0}
 
     def step(self, action):
-        action = np.ascontiguousarray(action, dtype=np.float64).reshape(-1)
-        observation, reward, terminated, truncated, reason, time = self._core.step(action)
+        action = _real_actions(action, self.action_space.shape)
+        action = np.ascontiguousarray(action, dtype=np.float64)
+        try:
+            observation, reward, terminated, truncated, reason, time = self._core.step(action)
+        except tmav.ScenarioError as error:
+            if error.path:  # the action
+                raise
+            raise ResetNeeded(str(error)) from None  # before the first reset, after the end
         info = {"time": time}
         if reason:
             info["termination"] = reason
@@ -145,6 +213,10 @@ class TetheredHoverVectorEnv(VectorEnv):
         render_mode=None,
         **settings,
     ):
+        _check_render_mode(render_mode)
+        num_envs = _whole("num_envs", num_envs, 1)
+        if threads is not None:
+            threads = _whole("threads", threads, 1)
         scenario, variations, settings = _task(scenario, variations, settings)
         self._core = _core.HoverBatch(scenario, variations, settings, num_envs, threads)
         self.num_envs = num_envs
@@ -162,30 +234,64 @@ class TetheredHoverVectorEnv(VectorEnv):
         seed: Optional[Union[int, Sequence[Optional[int]]]] = None,
         options: Optional[dict] = None,
     ):
-        super().reset(seed=seed if isinstance(seed, int) else None)
         seeds: List[Optional[int]]
+        one_seed = isinstance(seed, numbers.Integral) and not isinstance(seed, bool)
+        if one_seed:
+            _seed("seed", seed)
+            _seed("seed + num_envs - 1", seed + self.num_envs - 1)
+        elif seed is not None:
+            if not isinstance(seed, (Sequence, np.ndarray)):
+                raise TypeError(
+                    f"seed must be a whole number, a list of num_envs seeds or None, got {type(seed).__name__}"
+                )
+            seeds = [_seed(f"seed[{i}]", s) for i, s in enumerate(seed)]
+            if len(seeds) != self.num_envs:
+                raise ValueError(f"seed must hold num_envs = {self.num_envs} seeds, got {len(seeds)}")
+        mask = self._reset_mask(options)
+        super().reset(seed=int(seed) if one_seed else None)
         if seed is None:
             if self._seeded:
                 seeds = [None] * self.num_envs
             else:
                 seeds = [int(s) for s in self.np_random.integers(0, 2**63, size=self.num_envs)]
-        elif isinstance(seed, int):
-            seeds = [seed + i for i in range(self.num_envs)]
-        else:
-            seeds = [None if s is None else int(s) for s in seed]
-            if len(seeds) != self.num_envs:
-                raise ValueError(f"needs {self.num_envs} seeds, got {len(seeds)}")
+        elif one_seed:
+            seeds = [int(seed) + i for i in range(self.num_envs)]
+        observations = self._core.reset(seeds, mask)
         self._seeded = True
-        return self._core.reset(seeds), {}
+        return observations, {}
+
+    def _reset_mask(self, options: Optional[dict]) -> Optional[List[bool]]:
+        """``options["reset_mask"]`` checked as Gymnasium's own vector environments check it
+        (other options are ignored, as the single environment ignores them)."""
+        if not options or "reset_mask" not in options:
+            return None
+        mask = options["reset_mask"]
+        if not isinstance(mask, np.ndarray) or mask.dtype != np.bool_:
+            raise TypeError(
+                "options['reset_mask'] must be a NumPy array of dtype bool, got "
+                f"{type(mask).__name__}{'' if not isinstance(mask, np.ndarray) else ' of ' + str(mask.dtype)}"
+            )
+        if mask.shape != (self.num_envs,):
+            raise ValueError(
+                f"options['reset_mask'] must have shape ({self.num_envs},), got {mask.shape}"
+            )
+        if not mask.any():
+            raise ValueError("options['reset_mask'] must have at least one True entry")
+        return mask.tolist()
 
     def step(self, actions):
         # float32 (the action space's type) goes to Rust as it is and is widened there, like
         # any other type here: exactly, as a single environment's step widens it.
-        actions = np.asarray(actions)
+        actions = _real_actions(actions, self.action_space.shape)
         if actions.dtype != np.float32:
             actions = actions.astype(np.float64, copy=False)
-        actions = np.ascontiguousarray(actions).reshape(self.num_envs, -1)
-        observations, rewards, terminations, truncations = self._core.step(actions)
+        actions = np.ascontiguousarray(actions)
+        try:
+            observations, rewards, terminations, truncations = self._core.step(actions)
+        except tmav.ScenarioError as error:
+            if error.path:  # an action
+                raise
+            raise ResetNeeded(str(error)) from None  # before the first reset
         return observations, rewards, terminations, truncations, {}
 
 

@@ -179,7 +179,7 @@ fn a_batch_equals_single_environments_at_any_thread_count() {
             HoverBatch::new(Arc::clone(&settings), count, Some(threads)).expect("builds");
         let seeds: Vec<Option<u64>> = (0..count).map(|i| Some(100 + i as u64)).collect();
         let mut rows = OwnedRows::new(count);
-        batch.reset(&seeds, rows.rows()).expect("resets");
+        batch.reset(&seeds, None, rows.rows()).expect("resets");
         for (k, step) in expected.iter().enumerate() {
             let actions: Vec<f64> = (0..count).flat_map(|i| action(k, i)).collect();
             batch.step(&actions, rows.rows()).expect("steps");
@@ -229,7 +229,7 @@ fn a_batch_refuses_rows_of_the_wrong_length() {
     let settings = Arc::new(task());
     let mut batch = HoverBatch::new(settings, 3, Some(1)).expect("builds");
     let mut rows = OwnedRows::new(2);
-    let error = batch.reset(&[Some(1), Some(2), Some(3)], rows.rows()).expect_err("refused");
+    let error = batch.reset(&[Some(1), Some(2), Some(3)], None, rows.rows()).expect_err("refused");
     assert_eq!(error.path, "observations");
     assert!(error.rule.contains("needs 33 entries for 3 environments, got 22"), "{error}");
 }

@@ -49,6 +49,9 @@ fn lookups_tell_reals_from_integers() {
     assert_eq!(kind("vehicle.mass"), Ok(NumberKind::Real));
     assert_eq!(kind("reference.waypoints[0].position[2]"), Ok(NumberKind::Real));
     assert_eq!(kind("count"), Ok(NumberKind::Integer));
+    let integer = |text: &str| FieldPath::parse(text).and_then(|p| p.holds_integer(&doc));
+    assert_eq!((integer("count"), integer("vehicle.mass")), (Ok(true), Ok(false)));
+    assert!(integer("name").is_err());
 }
 
 #[test]
