@@ -1,0 +1,252 @@
+"""Bad or odd input found by trying the package as a new user: each is refused with an
+exception of a sensible type whose message names the argument (or field) and the rule, or
+now does what a user expects; none crashes, hangs or gives a silent wrong answer."""
+
+import copy
+import math
+import pickle
+
+import numpy as np
+import pytest
+
+import tmav
+
+gymnasium = pytest.importorskip("gymnasium")
+import tmav.gym  # noqa: E402
+
+
+def free_flight(duration=1.0, external=True):
+    document = tmav.Scenario.from_file("fixtures/paper-free.json").to_dict()
+    if external:
+        document["position_control"] = {"kind": "external"}
+    document["simulation"]["duration"] = duration
+    return tmav.Scenario.from_dict(document)
+
+
+def hold(observation, target):
+    return tmav.ThrustNormal(2.132 * 9.796, (0.0, 0.0, 1.0))
+
+
+# Scenarios
+
+
+def test_from_dict_of_something_that_is_not_a_dict_names_the_argument():
+    for document in ([1], "abc", 3.0):
+        with pytest.raises(TypeError, match=r"document must be a dict .* got (list|str|float)"):
+            tmav.Scenario.from_dict(document)
+
+
+def test_with_values_refuses_a_bool_as_a_number():
+    with pytest.raises(tmav.ScenarioError, match=r"vehicle.mass: must be set to a number, got True") as raised:
+        free_flight().with_values({"vehicle.mass": True})
+    assert raised.value.path == "vehicle.mass"
+
+
+def test_a_scenario_pickles_and_copies_to_an_equal_scenario():
+    scenario = tmav.Scenario.from_file("fixtures/paper-tethered.json")
+    again = pickle.loads(pickle.dumps(scenario))
+    assert again == scenario and again.to_json() == scenario.to_json()
+    assert copy.deepcopy(scenario) == scenario and copy.copy(scenario) is scenario
+
+
+# Runs
+
+
+def test_run_many_takes_any_iterable_and_names_what_is_not_a_scenario():
+    scenario = free_flight(external=False)
+    results = tmav.run_many(s for s in [scenario])
+    assert len(results) == 1 and results[0].summary == tmav.run(scenario).summary | {"wall_time_s": results[0].summary["wall_time_s"]}
+    with pytest.raises(TypeError, match=r"scenarios\[1\] must be a tmav.Scenario, got int"):
+        tmav.run_many([scenario, 3])
+
+
+@pytest.mark.parametrize("threads", [0, -1])
+def test_run_many_refuses_threads_below_one_naming_it(threads):
+    with pytest.raises(ValueError, match=rf"threads must be at least 1 .* got {threads}"):
+        tmav.run_many([free_flight(external=False)], threads=threads)
+
+
+def test_step_with_a_negative_count_is_refused_naming_it():
+    simulation = tmav.Simulation(free_flight(), controller=hold)
+    with pytest.raises(ValueError, match=r"count must be .* at least 0, got -1"):
+        simulation.step(-1)
+    assert simulation.steps_done == 0
+
+
+def test_a_finished_simulation_still_shows_where_it_ended():
+    simulation = tmav.Simulation(free_flight(), controller=hold)
+    simulation.step(10)
+    live = simulation.observation.position
+    result = simulation.finish()
+    assert simulation.time == pytest.approx(0.02) and simulation.steps_done == 10
+    assert simulation.observation.position == live
+    assert result.summary["steps"] == 10 and "finished" in repr(simulation)
+    with pytest.raises(RuntimeError, match="call reset"):
+        simulation.step()
+    simulation.reset()
+    assert simulation.time == 0.0 and "finished" not in repr(simulation)
+
+
+# Model functions
+
+
+def test_tension_of_nan_is_nan_not_the_slack_zero():
+    c = tmav.TetherMaterial.paper().coefficients(10.0)
+    assert math.isnan(c.tension(float("nan")))
+    out = c.tension(np.array([0.001, np.nan, -1.0]))
+    assert out[0] == c.kb * 0.001 and math.isnan(out[1]) and out[2] == 0.0
+    with pytest.raises(ValueError, match="inner must be finite"):
+        c.tension(0.001, inner=float("nan"))
+
+
+def test_tension_takes_lists_integer_arrays_and_any_shape():
+    c = tmav.TetherMaterial.paper().coefficients(10.0)
+    assert c.tension([0.001, 0.002]).tolist() == [c.kb * 0.001, c.kb * 0.002]
+    assert c.tension(np.array([1, 2])).tolist() == [c.kb * 1.0, c.kb * 2.0]
+    assert c.tension(np.full((2, 3), 0.001)).shape == (2, 3)
+    assert c.frequency_response([1.0]).tolist() == c.frequency_response(np.array([1.0])).tolist()
+
+
+def test_g_at_its_poles_and_at_non_finite_s_is_refused():
+    c = tmav.TetherMaterial.paper().coefficients(10.0)
+    for pole in c.poles():
+        with pytest.raises(ValueError, match=r"s = .* is a pole of G\(s\)"):
+            c.transfer_function(pole)
+    with pytest.raises(ValueError, match=r"angular_frequency\[1\] .* is a pole of G"):
+        c.frequency_response(np.array([1.0, 0.0]))
+    with pytest.raises(ValueError, match="s must be finite"):
+        c.transfer_function(complex(float("nan"), 1.0))
+    with pytest.raises(ValueError, match=r"angular_frequency\[0\] .* must be finite"):
+        c.frequency_response(np.array([np.inf]))
+
+
+def test_g_at_a_huge_frequency_is_its_limit_kb_over_s_not_nan():
+    """The direct formula overflows near |s| = 1e154; G there is kb / s to within
+    kb / (da |s|) relative, far below 1e-15 at these frequencies."""
+    c = tmav.TetherMaterial.paper().coefficients(10.0)
+    for w in (1e160, 1e300):
+        g = c.transfer_function(1j * w)
+        assert g == pytest.approx(c.kb / (1j * w), rel=1e-15)
+    loop = c.tension_loop(0.01)
+    assert loop.transfer_function(1e300j) == pytest.approx(0.01 * c.kb / 1e300j, rel=1e-15)
+    # At G's pole the closed loop is its limit, 1.
+    assert loop.transfer_function(0.0) == 1.0
+
+
+# The Gymnasium environments
+
+
+def refused(error_type, pattern, f, *args, **kwargs):
+    with pytest.raises(error_type, match=pattern) as raised:
+        f(*args, **kwargs)
+    return raised.value
+
+
+@pytest.mark.parametrize(
+    "name, value, rule",
+    [
+        ("frame_skip", -1, "must be a whole number, at least 1, got -1"),
+        ("frame_skip", 2.5, "must be a whole number, at least 1, got 2.5"),
+        ("max_episode_steps", None, "must be a whole number, at least 1, got None"),
+        ("tilt_max_deg", "x", "must be a number, got 'x'"),
+        ("tilt_max_deg", 0.0, "must lie strictly between 0 and 90 degrees, got 0"),
+        ("tilt_max_deg", 95.0, "must lie strictly between 0 and 90 degrees, got 95"),
+        ("max_reel_speed", "a", "must be a number or None, got 'a'"),
+    ],
+)
+def test_a_setting_of_the_wrong_type_or_range_names_the_setting(name, value, rule):
+    error = refused(tmav.ScenarioError, name, tmav.gym.TetheredHoverEnv, **{name: value})
+    assert (error.path, error.rule) == (name, rule)
+
+
+def test_a_uniform_draw_on_a_whole_number_field_is_refused_when_the_env_is_made():
+    scenario = tmav.packaged_scenario("tethered-hover")
+    path = "environment.wind.turbulence.seed"
+    error = refused(tmav.ScenarioError, path, tmav.gym.TetheredHoverEnv, scenario=scenario, variations={path: (0, 10)})
+    assert error.path == path and "whole-number field" in error.rule and '"seed"' in error.rule
+
+
+def test_the_scenario_and_variations_arguments_must_have_their_types():
+    refused(TypeError, r"scenario must be a tmav.Scenario, its dict or None, got str", tmav.gym.TetheredHoverEnv, scenario="x.json")
+    refused(TypeError, r"variations must be a dict .* got list", tmav.gym.TetheredHoverEnv, variations=[1, 2])
+
+
+@pytest.mark.parametrize("make", [tmav.gym.TetheredHoverEnv, lambda **k: tmav.gym.TetheredHoverVectorEnv(num_envs=2, **k)])
+def test_a_render_mode_is_refused_as_the_environments_do_not_render(make):
+    refused(ValueError, r"render_mode must be None.*got 'human'", make, render_mode="human")
+
+
+def test_a_single_environment_refuses_actions_of_the_wrong_shape_or_type():
+    env = tmav.gym.TetheredHoverEnv()
+    env.reset(seed=0)
+    refused(ValueError, r"actions must have shape \(3,\), got \(1, 3\)", env.step, np.zeros((1, 3)))
+    refused(ValueError, r"actions must have shape \(3,\), got \(5,\)", env.step, np.zeros(5))
+    refused(TypeError, r"actions must be real numbers, got dtype complex128", env.step, np.zeros(3, complex))
+    refused(TypeError, r"actions must be real numbers, got dtype object", env.step, None)
+    # Lists, ints and float32 are numbers of the right shape.
+    for action in ([0, 0, 0], np.zeros(3, int), np.zeros(3, np.float32)):
+        env.step(action)
+
+
+def test_stepping_outside_an_episode_raises_gymnasiums_reset_needed():
+    env = tmav.gym.TetheredHoverEnv(max_episode_steps=2)
+    refused(gymnasium.error.ResetNeeded, r"call reset\(\) before step\(\)", env.step, np.zeros(3))
+    env.reset(seed=0)
+    env.step(np.zeros(3))
+    assert env.step(np.zeros(3))[3]  # truncated
+    refused(gymnasium.error.ResetNeeded, r"the episode has ended: call reset\(\)", env.step, np.zeros(3))
+    envs = tmav.gym.TetheredHoverVectorEnv(num_envs=2, threads=1)
+    refused(gymnasium.error.ResetNeeded, r"call reset\(\) before step\(\)", envs.step, np.zeros((2, 3)))
+
+
+def test_seeds_outside_the_64_bit_range_are_refused_naming_the_seed():
+    env = tmav.gym.TetheredHoverEnv()
+    refused(ValueError, r"seed must lie in \[0, 2\*\*64\), got 18446744073709551616", env.reset, seed=2**64)
+    envs = tmav.gym.TetheredHoverVectorEnv(num_envs=3, threads=1)
+    refused(ValueError, r"seed\[1\] must lie in \[0, 2\*\*64\), got -1", envs.reset, seed=[0, -1, 2])
+    refused(ValueError, r"seed \+ num_envs - 1 must lie", envs.reset, seed=2**64 - 2)
+    refused(TypeError, r"seed must be a whole number, a list of num_envs seeds or None, got float", envs.reset, seed=1.5)
+
+
+def test_a_numpy_integer_seeds_the_vector_env_as_the_same_python_int():
+    envs = tmav.gym.TetheredHoverVectorEnv(num_envs=3, threads=1)
+    first, _ = envs.reset(seed=np.int64(4))
+    again, _ = envs.reset(seed=4)
+    assert np.array_equal(first, again)
+
+
+@pytest.mark.parametrize("name, value, error_type", [("num_envs", 0, tmav.ScenarioError), ("num_envs", -1, tmav.ScenarioError), ("num_envs", 2.0, TypeError), ("threads", -1, tmav.ScenarioError)])
+def test_num_envs_and_threads_are_whole_numbers_at_least_one(name, value, error_type):
+    arguments = {"num_envs": 2, name: value}
+    error = refused(error_type, rf"{name}", tmav.gym.TetheredHoverVectorEnv, **arguments)
+    assert str(value) in str(error) or type(value).__name__ in str(error)
+
+
+def test_vector_actions_of_another_shape_are_refused_with_their_real_shape():
+    envs = tmav.gym.TetheredHoverVectorEnv(num_envs=3, threads=1)
+    envs.reset(seed=0)
+    for shape in [(9,), (3, 1, 3), (2, 3), (3, 4)]:
+        refused(ValueError, rf"actions must have shape \(3, 3\), got {re_shape(shape)}", envs.step, np.zeros(shape))
+    refused(TypeError, "actions must be real numbers", envs.step, np.zeros((3, 3), complex))
+
+
+def re_shape(shape):
+    return str(shape).replace("(", r"\(").replace(")", r"\)")
+
+
+def test_reset_mask_resets_only_the_masked_vehicles():
+    """As Gymnasium's own vector environments do: the masked vehicles start anew (with their
+    seeds), the others go on where they were."""
+    envs = tmav.gym.TetheredHoverVectorEnv(num_envs=3, threads=2)
+    start, _ = envs.reset(seed=10)
+    for _ in range(5):
+        moved, *_ = envs.step(np.full((3, 3), 0.3, np.float32))
+    mask = np.array([True, False, True])
+    after, _ = envs.reset(seed=10, options={"reset_mask": mask})
+    assert np.array_equal(after[[0, 2]], start[[0, 2]])
+    assert np.array_equal(after[1], moved[1])
+    refused(ValueError, r"options\['reset_mask'\] must have shape \(3,\)", envs.reset, options={"reset_mask": np.array([True])})
+    refused(TypeError, r"options\['reset_mask'\] must be a NumPy array of dtype bool", envs.reset, options={"reset_mask": [True] * 3})
+    refused(ValueError, r"at least one True", envs.reset, options={"reset_mask": np.zeros(3, bool)})
+    fresh = tmav.gym.TetheredHoverVectorEnv(num_envs=3, threads=1)
+    refused(tmav.ScenarioError, r"reset_mask\[1\]: is false for an environment that was never reset", fresh.reset, options={"reset_mask": mask})
