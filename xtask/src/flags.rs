@@ -18,6 +18,9 @@ pub(crate) struct Flag {
     pub(crate) help: &'static str,
     /// Whether the command needs it (shown without brackets in the usage).
     pub(crate) required: bool,
+    /// Whether it may be given more than once (`--set`); any other flag given twice is refused
+    /// rather than the last one silently winning.
+    pub(crate) repeatable: bool,
 }
 
 /// A subcommand: its name, its positional arguments, what it does and its flags.
@@ -30,11 +33,15 @@ pub(crate) struct CommandHelp {
 }
 
 const fn flag(name: &'static str, value: Option<&'static str>, help: &'static str) -> Flag {
-    Flag { name, value, help, required: false }
+    Flag { name, value, help, required: false, repeatable: false }
 }
 
 const fn required(name: &'static str, value: &'static str, help: &'static str) -> Flag {
-    Flag { name, value: Some(value), help, required: true }
+    Flag { name, value: Some(value), help, required: true, repeatable: false }
+}
+
+const fn repeatable(name: &'static str, value: &'static str, help: &'static str) -> Flag {
+    Flag { name, value: Some(value), help, required: false, repeatable: true }
 }
 
 /// Every subcommand.
@@ -60,9 +67,9 @@ of the metrics. A run longer than a second shows a progress bar on a terminal.",
                 None,
                 "also write DIR/report.html, one page with every run (see report)",
             ),
-            flag(
+            repeatable(
                 "--set",
-                Some("PATH=VALUE"),
+                "PATH=VALUE",
                 "set a field of every FILE before validation (repeatable; VALUE is JSON, else a string)",
             ),
         ],
@@ -321,15 +328,29 @@ fn wants_help(command: &CommandHelp, rest: &[String]) -> bool {
     false
 }
 
-/// Refuses flags the command does not have, suggesting the closest one.
+/// Refuses flags the command does not have, suggesting the closest one, and a flag given
+/// twice that is not repeatable (which of the two the user meant is not ours to guess).
 fn check_flags(command: &CommandHelp, rest: &[String]) -> Result<(), String> {
+    let mut seen: Vec<(&str, Option<&str>)> = Vec::new();
     let mut iter = rest.iter();
     while let Some(arg) = iter.next() {
         match command.flags.iter().find(|f| f.name == arg) {
-            Some(f) if f.value.is_some() => {
-                iter.next();
+            Some(f) => {
+                let value = if f.value.is_some() { iter.next().map(String::as_str) } else { None };
+                if let Some((_, first)) = seen.iter().find(|(name, _)| *name == f.name) {
+                    let values = match (first, value) {
+                        (Some(first), Some(second)) => format!(" ({first}, then {second})"),
+                        _ => String::new(),
+                    };
+                    return Err(format!(
+                        "{}: {} given twice{values}: give it once",
+                        command.name, f.name
+                    ));
+                }
+                if !f.repeatable {
+                    seen.push((f.name, value));
+                }
             }
-            Some(_) => {}
             None if arg.starts_with('-') && arg.parse::<f64>().is_err() => {
                 let names = command.flags.iter().map(|f| f.name).chain(HELP_FLAGS);
                 let hint = did_you_mean(arg, names);

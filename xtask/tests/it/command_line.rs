@@ -68,6 +68,28 @@ fn typos_get_a_suggestion_and_no_page_of_usage() {
     assert!(stderr(&output).contains("cargo xtask design-gains --overshoot 0.02 --peak-time 2"));
 }
 
+/// A flag given twice is refused, naming it and both values, rather than the last one winning
+/// silently; `--set` alone repeats (it sets a different field each time).
+#[test]
+fn a_flag_given_twice_is_refused_but_set_repeats() {
+    let output =
+        xtask(&["design-gains", "--overshoot", "0.02", "--peak-time", "2", "--overshoot", "0.03"]);
+    assert_eq!(output.status.code(), Some(2));
+    let message = stderr(&output);
+    assert!(
+        message.contains("design-gains: --overshoot given twice (0.02, then 0.03): give it once"),
+        "{message}"
+    );
+    let output = xtask(&["sweep", "s.json", "--resume", "--resume"]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(stderr(&output).contains("sweep: --resume given twice: give it once"));
+    let output = xtask(&["run-scenario", "--out", "a", "--out", "b"]);
+    assert!(stderr(&output).contains("run-scenario: --out given twice (a, then b)"));
+    // Two --set are not refused as a repeat (the run then fails on the missing file).
+    let output = xtask(&["run-scenario", "missing.json", "--set", "a=1", "--set", "b=2"]);
+    assert!(!stderr(&output).contains("given twice"), "{}", stderr(&output));
+}
+
 /// `--set` changes the run (the written scenario.json and the summary hold the new values),
 /// is equal to editing the file, and a bad value is refused naming the path and the --set.
 #[test]
