@@ -119,9 +119,20 @@ exec {exe} merge \\
         return Ok(());
     }
 
-    let array_id = sbatch(&[text_of(&array_path)?])?;
+    let (array_text, merge_text) = (text_of(&array_path)?, text_of(&merge_path)?);
+    let array_id = sbatch(&[array_text]).map_err(|reason| {
+        format!(
+            "sweep: --slurm: nothing was submitted: {reason}\n  the job scripts were written to {} and are kept; submit them by hand once Slurm is reachable:\n    id=$(sbatch --parsable {array_text})\n    sbatch --dependency=afterok:${{id%%;*}} --kill-on-invalid-dep=yes {merge_text}\n  or run this command again (it rewrites the same scripts)",
+            slurm_dir.display()
+        )
+    })?;
     let dependency = format!("--dependency=afterok:{array_id}");
-    let merge_id = sbatch(&[&dependency, "--kill-on-invalid-dep=yes", text_of(&merge_path)?])?;
+    let merge_id =
+        sbatch(&[&dependency, "--kill-on-invalid-dep=yes", merge_text]).map_err(|reason| {
+            format!(
+                "sweep: --slurm: the job array {array_id} was submitted, but not the merge job: {reason}\n  submit the merge by hand:\n    sbatch {dependency} --kill-on-invalid-dep=yes {merge_text}\n  or cancel the array: scancel {array_id}"
+            )
+        })?;
     println!(
         "submitted sweep {name}: {} runs as job array {array_id} ({tasks} tasks, {threads} CPU each), merge job {merge_id}\n  logs: {}\n  result: {}/{{{RUNS_FILE},{SUMMARY_FILE}}}",
         plan.run_count(),
@@ -135,7 +146,7 @@ exec {exe} merge \\
     wait_for(plan, &out, tasks, &array_id, &merge_id)
 }
 
-/// Runs `sbatch --parsable ARGS` and returns the job id.
+/// Runs `sbatch --parsable ARGS` and returns the job id, or why it failed in a line.
 fn sbatch(args: &[&str]) -> Result<String, String> {
     let output = Command::new("sbatch").arg("--parsable").args(args).output().map_err(|e| {
         format!(
@@ -143,11 +154,7 @@ fn sbatch(args: &[&str]) -> Result<String, String> {
         )
     })?;
     if !output.status.success() {
-        return Err(format!(
-            "sbatch {} failed: {}",
-            args.join(" "),
-            String::from_utf8_lossy(&output.stderr).trim()
-        ));
+        return Err(sbatch_failure(&String::from_utf8_lossy(&output.stderr)));
     }
     // `--parsable` prints `ID` or `ID;CLUSTER`.
     let text = String::from_utf8_lossy(&output.stdout);
@@ -156,6 +163,24 @@ fn sbatch(args: &[&str]) -> Result<String, String> {
         return Err(format!("sbatch printed no job id: {:?}", text.trim()));
     }
     Ok(id)
+}
+
+/// sbatch's error in one line: its last line, which says what failed (the lines before it
+/// are the steps that led there, such as each DNS lookup tried), with a hint when sbatch
+/// found no cluster at all.
+fn sbatch_failure(stderr: &str) -> String {
+    let last = stderr.lines().map(str::trim).rfind(|line| !line.is_empty()).unwrap_or("");
+    let last = last.strip_prefix("sbatch: ").unwrap_or(last);
+    let reason =
+        last.strip_prefix("fatal: ").or_else(|| last.strip_prefix("error: ")).unwrap_or(last);
+    let reason = if reason.is_empty() { "no message" } else { reason };
+    if reason.contains("configuration source") || stderr.contains("DNS SRV lookup failed") {
+        format!(
+            "sbatch failed: {reason} (no Slurm cluster is reachable from here: no slurm.conf and no DNS record of a controller; submit from the cluster's login node, or set SLURM_CONF)"
+        )
+    } else {
+        format!("sbatch failed: {reason}")
+    }
 }
 
 /// Rows written so far by the shards, read incrementally (only the bytes added since the

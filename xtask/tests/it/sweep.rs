@@ -212,3 +212,67 @@ fn slurm_scripts_are_written_and_parse_without_submitting() {
     ]);
     assert!(error.contains("the sweep has only 8 runs"), "{error}");
 }
+
+/// Writes an executable `sbatch` into `bin` that runs `body` (a bash script).
+fn sbatch_stub(bin: &Path, body: &str) {
+    use std::os::unix::fs::PermissionsExt;
+    fs::create_dir_all(bin).expect("bin folder");
+    let path = bin.join("sbatch");
+    fs::write(&path, format!("#!/bin/bash\n{body}\n")).expect("stub written");
+    fs::set_permissions(&path, fs::Permissions::from_mode(0o755)).expect("stub executable");
+}
+
+/// Runs `xtask args` with `bin` first on PATH; returns its stderr, and asserts it failed.
+fn refused_with_path(bin: &Path, args: &[&str]) -> String {
+    let path = format!("{}:{}", bin.display(), std::env::var("PATH").unwrap_or_default());
+    let output = Command::new(env!("CARGO_BIN_EXE_xtask"))
+        .args(args)
+        .env("PATH", path)
+        .output()
+        .expect("runs");
+    assert_eq!(output.status.code(), Some(1), "{}", stderr(&output));
+    stderr(&output)
+}
+
+/// With no cluster reachable, `--slurm` says nothing was submitted and why (sbatch's last
+/// line, not its four lines of DNS lookups), keeps the scripts and gives the commands to
+/// submit them by hand; when only the merge job fails, it names the submitted array. Tested
+/// with an `sbatch` stub that fails as Slurm 23's does without slurm.conf.
+#[test]
+fn a_failed_slurm_submission_says_what_was_written_and_how_to_submit_it() {
+    let scratch = TempFolder::new("sbatch-fails");
+    let spec = write_sweep(scratch.path(), 8, 0.5);
+    let out = scratch.path().join("out");
+    let bin = scratch.path().join("bin");
+    sbatch_stub(
+        &bin,
+        "echo 'sbatch: error: resolve_ctls_from_dns_srv: res_nsearch error: Unknown host' >&2
+echo 'sbatch: error: fetch_config: DNS SRV lookup failed' >&2
+echo 'sbatch: fatal: Could not establish a configuration source' >&2
+exit 1",
+    );
+    let error = refused_with_path(&bin, &["sweep", s(&spec), "--out", s(&out), "--slurm", "4"]);
+    assert!(
+        error.contains("sweep: --slurm: nothing was submitted: sbatch failed: Could not establish a configuration source (no Slurm cluster is reachable"),
+        "{error}"
+    );
+    assert!(!error.contains("res_nsearch"), "{error}");
+    let slurm = out.canonicalize().expect("out exists").join("slurm");
+    assert!(error.contains(&format!("written to {} and are kept", slurm.display())), "{error}");
+    let array = slurm.join("array.sh");
+    assert!(error.contains(&format!("id=$(sbatch --parsable {})", array.display())), "{error}");
+    assert!(array.exists() && slurm.join("merge.sh").exists());
+    // The array goes in, the merge job does not.
+    sbatch_stub(
+        &bin,
+        "if [[ $* == *--dependency* ]]; then echo 'sbatch: error: Batch job submission failed: Job dependency problem' >&2; exit 1; fi
+echo 41",
+    );
+    let error = refused_with_path(&bin, &["sweep", s(&spec), "--out", s(&out), "--slurm", "4"]);
+    assert!(
+        error.contains("the job array 41 was submitted, but not the merge job: sbatch failed: Batch job submission failed: Job dependency problem"),
+        "{error}"
+    );
+    assert!(error.contains("sbatch --dependency=afterok:41 --kill-on-invalid-dep=yes"), "{error}");
+    assert!(error.contains("scancel 41"), "{error}");
+}
