@@ -53,8 +53,11 @@ fn compute_and_write(envelope: &Envelope, name: &str, dir: &Path) -> Result<(), 
     for s in &summaries {
         let highest = s.max_height.map_or("none".to_owned(), |(h, d)| format!("{h} m ({d} m out)"));
         println!(
-            "{}: wind {} m/s: {} of {} points feasible, highest {highest}",
-            name, s.wind_speed, s.feasible, s.points
+            "{}: wind {} m/s: {} of {} feasible, highest {highest}",
+            name,
+            s.wind_speed,
+            s.feasible,
+            crate::count::count(s.points, "point")
         );
     }
     println!("wrote {}", folder.display());

@@ -6,6 +6,7 @@
 
 mod bode;
 mod ci;
+mod count;
 mod envelope;
 mod flags;
 mod merge;

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 
 use tmav_sweep::{Plan, merge_runs, summarize};
 
+use crate::count::count;
 use crate::output::{PartialFile, write_file_atomic};
 use crate::sweep::{
     RECORD_FILE, RUNS_FILE, SHARD_FILE, SUMMARY_FILE, TRAJECTORIES_DIR, cannot_write,
@@ -144,12 +145,12 @@ pub(crate) fn run(args: MergeArgs) -> Result<(), String> {
     // After summary.json, as a sweep on one machine does.
     let plots = crate::sweep_plots::write_plots(out)?;
     println!(
-        "merged {} shards, {} runs, into {}{} and {} plots",
-        args.shards.len(),
-        plan.run_count(),
+        "merged {}, {}, into {}{} and {}",
+        count(args.shards.len(), "shard"),
+        count(plan.run_count(), "run"),
         out.display(),
-        if copied > 0 { format!(" ({copied} trajectory files)") } else { String::new() },
-        plots.len()
+        if copied > 0 { format!(" ({})", count(copied, "trajectory file")) } else { String::new() },
+        count(plots.len(), "plot")
     );
     Ok(())
 }

@@ -272,9 +272,9 @@ pub(crate) fn replay_from_folder(dir: &Path) -> Result<(), String> {
     let path = dir.join(REPLAY_HTML);
     write_file(&path, html.as_bytes())?;
     println!(
-        "wrote {} ({} runs, {:.2} MB)",
+        "wrote {} ({}, {:.2} MB)",
         path.display(),
-        replays.len(),
+        crate::count::count(replays.len(), "run"),
         html.len() as f64 / 1e6
     );
     Ok(())
@@ -288,7 +288,7 @@ pub(crate) fn report_from_folder(dir: &Path) -> Result<(), String> {
     }
     let runs = read_all(&run_folders(dir)?)?;
     let path = write_report(dir, &runs)?;
-    println!("wrote {} ({} runs)", path.display(), runs.len());
+    println!("wrote {} ({})", path.display(), crate::count::count(runs.len(), "run"));
     Ok(())
 }
 

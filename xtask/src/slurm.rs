@@ -9,6 +9,7 @@ use std::time::{Duration, Instant};
 
 use tmav_sweep::{Plan, Shard};
 
+use crate::count::count;
 use crate::output::write_file_atomic;
 use crate::sweep::{
     Progress, RUNS_FILE, SUMMARY_FILE, SlurmArgs, SweepArgs, cannot_write, claim_folder,
@@ -38,8 +39,8 @@ pub(crate) fn submit(plan: &Plan, args: &SweepArgs, slurm: &SlurmArgs) -> Result
     let tasks = slurm.tasks;
     if tasks > plan.run_count() {
         return Err(format!(
-            "sweep: --slurm {tasks}: the sweep has only {} runs; use at most that many tasks",
-            plan.run_count()
+            "sweep: --slurm {tasks}: the sweep has only {}; use at most that many tasks",
+            count(plan.run_count(), "run")
         ));
     }
     let out = args.out.clone().unwrap_or_else(|| default_out(plan));
@@ -134,8 +135,9 @@ exec {exe} merge \\
             )
         })?;
     println!(
-        "submitted sweep {name}: {} runs as job array {array_id} ({tasks} tasks, {threads} CPU each), merge job {merge_id}\n  logs: {}\n  result: {}/{{{RUNS_FILE},{SUMMARY_FILE}}}",
-        plan.run_count(),
+        "submitted sweep {name}: {} as job array {array_id} ({}, {threads} CPU each), merge job {merge_id}\n  logs: {}\n  result: {}/{{{RUNS_FILE},{SUMMARY_FILE}}}",
+        count(plan.run_count(), "run"),
+        count(tasks, "task"),
         logs.display(),
         out.display()
     );

@@ -17,6 +17,7 @@ use tmav_sweep::{
     Plan, RunSink, Shard, execute, parse_sweep, resume_point, runs_header, summarize,
 };
 
+use crate::count::count;
 use crate::output::write_file_atomic;
 use crate::run_scenario::workspace_root;
 
@@ -211,14 +212,14 @@ pub(crate) fn run(args: SweepArgs) -> Result<(), String> {
         format!(", shard {} (runs {}..{})", args.shard, runs.start, runs.end)
     };
     println!(
-        "sweep {}: {} runs{what} on {threads} thread{} -> {}",
+        "sweep {}: {}{what} on {} -> {}",
         plan.spec().name,
-        plan.run_count(),
-        if threads == 1 { "" } else { "s" },
+        count(plan.run_count(), "run"),
+        count(threads, "thread"),
         out.display()
     );
     if next > runs.start {
-        println!("resuming: {} of {} runs were already written", next - runs.start, runs.len());
+        println!("resuming: {} of {} already written", next - runs.start, count(runs.len(), "run"));
     }
     let mut sink =
         FolderSink { file, out: &out, progress: Progress::new(runs.len(), next - runs.start) };
@@ -229,7 +230,8 @@ pub(crate) fn run(args: SweepArgs) -> Result<(), String> {
     let seconds = started.elapsed().as_secs_f64();
     let done = report.finished + report.diverged;
     println!(
-        "{done} runs in {seconds:.2} s ({:.0} runs/s): {} finished, {} diverged",
+        "{} in {seconds:.2} s ({:.0} runs/s): {} finished, {} diverged",
+        count(done, "run"),
         done as f64 / seconds.max(1e-9),
         report.finished,
         report.diverged
@@ -244,7 +246,7 @@ pub(crate) fn run(args: SweepArgs) -> Result<(), String> {
         if args.plots {
             // After summary.json: the plots read the finished files and cannot change them.
             let written = crate::sweep_plots::write_plots(&out)?;
-            println!("wrote {} plots beside {RUNS_FILE}", written.len());
+            println!("wrote {} beside {RUNS_FILE}", count(written.len(), "plot"));
         }
     } else {
         println!(

@@ -11,6 +11,7 @@ use tmav_plot::{AggregateTable, AxisSampling, Figure, Replay, SweepAxis, SweepRe
 use tmav_scenario::Scenario;
 use tmav_sweep::SweepSpec;
 
+use crate::count::count;
 use crate::output::write_file;
 use crate::plots::REPORT_HTML;
 use crate::sweep::{RECORD_FILE, RUNS_FILE, SUMMARY_FILE, TRAJECTORIES_DIR};
@@ -108,8 +109,12 @@ fn aggregates(summary: &Value, names: &[String]) -> Vec<AggregateTable> {
         fields.push(format!("p{p}"));
     }
     fields.push("max".to_owned());
-    let counts =
-        |v: &Value| format!("{} runs, {} ok, {} diverged", v["runs"], v["ok"], v["diverged"]);
+    let counts = |v: &Value| {
+        let runs = v["runs"]
+            .as_u64()
+            .map_or_else(|| format!("{} runs", v["runs"]), |n| count(n as usize, "run"));
+        format!("{runs}, {} ok, {} diverged", v["ok"], v["diverged"])
+    };
     let mut tables = vec![metric_table(
         format!("all runs ({})", counts(summary)),
         &summary["metrics"],
@@ -190,11 +195,11 @@ pub(crate) fn report(dir: &Path) -> Result<(), String> {
     let path = dir.join(REPORT_HTML);
     write_file(&path, html.as_bytes())?;
     println!(
-        "wrote {} (sweep {}: {} plots, {} saved runs, {:.2} MB)",
+        "wrote {} (sweep {}: {}, {}, {:.2} MB)",
         path.display(),
         spec.name,
-        figures.len(),
-        replays.len(),
+        count(figures.len(), "plot"),
+        count(replays.len(), "saved run"),
         html.len() as f64 / 1e6
     );
     Ok(())

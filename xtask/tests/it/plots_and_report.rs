@@ -158,7 +158,7 @@ fn replay_writes_the_replay_page_of_one_run_or_of_every_run() {
     assert!(!html.contains("<figure"), "the replays alone, no plot");
     let one = out.join("tethered-short");
     let stdout = xtask_ok(&["replay", arg(&one)]);
-    assert!(stdout.contains("replay.html (1 runs,"), "{stdout}");
+    assert!(stdout.contains("replay.html (1 run,"), "{stdout}");
     let html = String::from_utf8(read(&one.join("replay.html"))).unwrap_or_default();
     assert!(html.contains("id=\"replay-tethered-short\"") && !html.contains("replay-free-short"));
     let empty = scratch.path().join("empty");

@@ -58,7 +58,7 @@ fn report_of_a_sweep_folder_has_the_sweep_file_aggregates_plots_and_saved_runs()
     let out = scratch.path().join("out");
     xtask_ok(&["sweep", arg(&spec), "--out", arg(&out), "--no-plots"]);
     let stdout = xtask_ok(&["report", arg(&out)]);
-    assert!(stdout.contains("sweep e2e: 3 plots, 1 saved runs"), "{stdout}");
+    assert!(stdout.contains("sweep e2e: 3 plots, 1 saved run,"), "{stdout}");
     let html = String::from_utf8(read(&out.join("report.html"))).unwrap_or_default();
     assert!(
         html.contains("<pre class=\"sweep-file\">") && html.contains("&quot;vehicle.mass&quot;")
