@@ -3,6 +3,7 @@
 //! usable capacity) and is not recharged in flight: how a charger would share the tether's
 //! headroom is a design of the power electronics that the model does not guess.
 
+use crate::bounds::{ENERGY, at_most};
 use crate::error::{PowerError, non_negative, positive};
 
 /// A buffer battery: usable energy and the largest power it can give.
@@ -40,6 +41,7 @@ impl Battery {
     /// `battery.max_discharge_power`.
     pub fn new(capacity: f64, max_discharge_power: f64) -> Result<Self, PowerError> {
         positive("battery.capacity", capacity)?;
+        at_most("battery.capacity", capacity, ENERGY)?;
         positive("battery.max_discharge_power", max_discharge_power)?;
         Ok(Self { capacity, max_discharge_power })
     }

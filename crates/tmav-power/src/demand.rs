@@ -1,6 +1,7 @@
 //! The vehicle's electrical power demand: its rotors through their drives, plus the constant
 //! loads (avionics, payload).
 
+use crate::bounds::{POWER, at_most};
 use crate::error::{PowerError, fraction, non_negative};
 use crate::momentum::{DiscInflow, RotorDisc};
 
@@ -45,7 +46,9 @@ impl VehiclePowerModel {
         }
         fraction("drive_efficiency", drive_efficiency)?;
         non_negative("avionics_power", avionics_power)?;
+        at_most("avionics_power", avionics_power, POWER)?;
         non_negative("payload_power", payload_power)?;
+        at_most("payload_power", payload_power, POWER)?;
         Ok(Self { rotors, drive_efficiency, avionics_power, payload_power })
     }
 

@@ -9,6 +9,7 @@
 //! Above its limit the converter is taken to cap its input there (input current limiting), so
 //! the tether runs at the limit and the rest is a shortfall on the vehicle's bus.
 
+use crate::bounds::{CABLE_LENGTH, VOLTAGE, at_most};
 use crate::conductors::Conductors;
 use crate::error::{PowerError, fraction, positive};
 
@@ -109,8 +110,10 @@ impl TetherElectrics {
     /// `converter.min_input_voltage` (positive, at most `supply_voltage`).
     pub fn new(config: ElectricsConfig) -> Result<Self, PowerError> {
         positive("supply_voltage", config.supply_voltage)?;
+        at_most("supply_voltage", config.supply_voltage, VOLTAGE)?;
         if let SpoolCircuit::WholeCable { cable_length } = config.circuit {
             positive("circuit.cable_length", cable_length)?;
+            at_most("circuit.cable_length", cable_length, CABLE_LENGTH)?;
         }
         fraction("converter.efficiency", config.converter.efficiency)?;
         positive("converter.min_input_voltage", config.converter.min_input_voltage)?;

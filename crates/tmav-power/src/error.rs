@@ -36,6 +36,19 @@ pub enum PowerError {
         /// `supply_voltage`, V.
         supply_voltage: f64,
     },
+    /// `field` is above its physical bound (the `tmav_power::MAX_*` constant named `bound`).
+    AboveBound {
+        /// The field's path.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// The bound, in `unit`.
+        limit: f64,
+        /// The unit of the value and the bound.
+        unit: &'static str,
+        /// The constant's name, as in `MAX_VOLTAGE`.
+        bound: &'static str,
+    },
     /// Two lists that must be as long as each other are not.
     CountMismatch {
         /// The field's path.
@@ -62,6 +75,10 @@ impl std::fmt::Display for PowerError {
             PowerError::MinimumInputAboveSupply { min_input_voltage, supply_voltage } => write!(
                 f,
                 "converter.min_input_voltage must not exceed supply_voltage, got {min_input_voltage} V > {supply_voltage} V"
+            ),
+            PowerError::AboveBound { field, value, limit, unit, bound } => write!(
+                f,
+                "{field} must be at most {limit:e} {unit} (tmav_power::{bound}), got {value:e} {unit}"
             ),
             PowerError::CountMismatch { field, expected, got } => {
                 write!(f, "{field} must have {expected} entries, got {got}")

@@ -40,6 +40,7 @@
 //! ```
 
 mod battery;
+mod bounds;
 mod conductors;
 mod demand;
 mod electrics;
@@ -48,6 +49,7 @@ mod momentum;
 mod system;
 
 pub use battery::{Battery, BatteryState, BatteryStep};
+pub use bounds::{MAX_CABLE_LENGTH, MAX_ENERGY, MAX_POWER, MAX_VOLTAGE};
 pub use conductors::{Conductors, TetherCable};
 pub use demand::{PowerDemand, VehiclePowerModel};
 pub use electrics::{

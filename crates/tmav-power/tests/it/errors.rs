@@ -93,3 +93,26 @@ fn rotors_vehicle_and_battery_are_checked() {
     assert!(message(battery.charged_to(1.5)).starts_with("battery.state_of_charge"));
     assert!(message(battery.charged_to(-0.1)).starts_with("battery.state_of_charge"));
 }
+
+/// A voltage, a power, a capacity and a cable length of 1e300 are refused with the bound and
+/// its constant, the value printed as 1e300.
+#[test]
+fn values_beyond_the_physical_bounds_are_refused() {
+    let mut c = config();
+    c.supply_voltage = 1e300;
+    assert_eq!(
+        message(TetherElectrics::new(c)),
+        "supply_voltage must be at most 1e6 V (tmav_power::MAX_VOLTAGE), got 1e300 V"
+    );
+    let mut c = config();
+    c.circuit = SpoolCircuit::WholeCable { cable_length: 1e300 };
+    assert!(
+        message(TetherElectrics::new(c)).starts_with("circuit.cable_length must be at most 1e6 m")
+    );
+    let disc = RotorDisc::new(0.05, 0.6).unwrap();
+    assert_eq!(
+        message(VehiclePowerModel::new(vec![disc], 0.8, 1e300, 0.0)),
+        "avionics_power must be at most 1e6 W (tmav_power::MAX_POWER), got 1e300 W"
+    );
+    assert!(message(Battery::new(1e300, 10.0)).contains("at most 1e12 J (tmav_power::MAX_ENERGY)"));
+}

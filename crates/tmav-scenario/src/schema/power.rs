@@ -322,6 +322,7 @@ fn power<T>(c: &mut Checker, result: Result<T, PowerError>, prefix: &str) -> Opt
                 PowerError::NotPositive { field, .. }
                 | PowerError::Negative { field, .. }
                 | PowerError::OutOfRange { field, .. }
+                | PowerError::AboveBound { field, .. }
                 | PowerError::CountMismatch { field, .. } => *field,
                 PowerError::MinimumInputAboveSupply { .. } => "converter.min_input_voltage",
                 _ => "",

@@ -281,3 +281,45 @@ fn a_lumped_tether_takes_its_mass_from_the_cable_when_asked() {
     Scenario::from_json(&accepted.to_string()).expect("the cable is the tether");
     refused(&with_jacket(0.05), "tether.linear_density", &["from_cable", "0.06792", "0.08"]);
 }
+
+/// Values of 1e300 ran before: each is refused at its field with tmav-power's bound, named
+/// in the rule, and the value printed as 1e300, not as 301 digits.
+#[test]
+fn absurdly_large_power_values_are_refused_at_their_field() {
+    let cases: [(&str, Value, &str, &str); 5] = [
+        (
+            "/power/avionics_power",
+            json!(1e300),
+            "power.avionics_power",
+            "1e6 W (tmav_power::MAX_POWER)",
+        ),
+        (
+            "/power/payload_power",
+            json!(1e300),
+            "power.payload_power",
+            "1e6 W (tmav_power::MAX_POWER)",
+        ),
+        (
+            "/power/supply_voltage",
+            json!(1e300),
+            "power.supply_voltage",
+            "1e6 V (tmav_power::MAX_VOLTAGE)",
+        ),
+        (
+            "/power/circuit",
+            json!({"kind": "whole_cable", "cable_length": 1e300}),
+            "power.circuit.cable_length",
+            "1e6 m (tmav_power::MAX_CABLE_LENGTH)",
+        ),
+        (
+            "/power/battery",
+            json!({"kind": "buffer", "capacity": 1e300, "max_discharge_power": 100.0, "initial_state_of_charge": 1.0}),
+            "power.battery.capacity",
+            "1e12 J (tmav_power::MAX_ENERGY)",
+        ),
+    ];
+    for (pointer, bad, path, bound) in cases {
+        let value = hover_with(|v| *v.pointer_mut(pointer).expect(pointer) = bad.clone());
+        refused(&value, path, &["must be at most", bound, "got 1e300"]);
+    }
+}
