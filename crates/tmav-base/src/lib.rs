@@ -50,7 +50,7 @@ pub mod waves;
 pub use glam;
 
 pub use error::BaseError;
-pub use path::{GroundPath, PathConfig, PathPoint};
+pub use path::{GroundPath, MAX_START_TIME, PathConfig, PathPoint};
 pub use ship::{ShipConfig, ShipMotion, ShipMotions, Sinusoid, amplitude_bound};
 pub use state::{BaseState, PointMotion};
 

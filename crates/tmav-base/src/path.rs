@@ -23,6 +23,10 @@ use crate::state::BaseState;
 use pieces::{PathPose, Piece, Shape, gauss_legendre, transition_end};
 use speed::SpeedProfile;
 
+/// The latest a ground vehicle may start, s: about 32 years, longer than any simulated
+/// flight, and a time at which f64 still resolves 1e-7 s, so a run's steps stay distinct.
+pub const MAX_START_TIME: f64 = 1e9;
+
 /// A corner whose deflection is below this is straight, rad.
 const STRAIGHT: f64 = 1e-12;
 
@@ -235,6 +239,15 @@ fn check_scalars(config: &PathConfig) -> Result<(), BaseError> {
     positive("transition_length", config.transition_length)?;
     positive("max_acceleration", config.max_acceleration)?;
     non_negative("start_time", config.start_time)?;
+    if config.start_time > MAX_START_TIME {
+        return Err(BaseError::new(
+            "start_time",
+            format!(
+                "must be at most {MAX_START_TIME:e} s (tmav_base::MAX_START_TIME), got {:e} s",
+                config.start_time
+            ),
+        ));
+    }
     Ok(())
 }
 

@@ -58,6 +58,7 @@ pub use error::ScenarioError;
 pub use parameters::field_rows;
 pub use run::{run, run_with, run_with_progress};
 pub use scenario::{MAX_NAME_LENGTH, Scenario, parse_spec};
+pub use schema::base::MAX_ANGLE_DEG;
 pub use schema::output::MAX_SAMPLES;
 pub use schema::rotors::MAX_ROTOR_THRUST;
 pub use schema::simulation::MAX_STEPS;

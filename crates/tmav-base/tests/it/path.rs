@@ -218,6 +218,10 @@ fn bad_paths_are_refused() {
             PathConfig { max_acceleration: f64::NAN, ..base.clone() },
             "max_acceleration: must be positive and finite, got NaN",
         ),
+        (
+            PathConfig { start_time: 1e300, ..base.clone() },
+            "start_time: must be at most 1e9 s (tmav_base::MAX_START_TIME), got 1e300 s",
+        ),
     ];
     for (config, expected) in cases {
         let message = refused(config);

@@ -334,7 +334,7 @@ fn path_config(spec: &GroundVehicleSpec) -> PathConfig {
 fn ship_motion(c: &mut Checker, spec: &ShipSpec, gravity: f64) -> Option<ShipMotion> {
     let errors = c.error_count();
     let position = c.position("base.position", spec.position);
-    c.finite("base.heading_deg", spec.heading_deg);
+    angle_within_bound(c, "base.heading_deg", spec.heading_deg);
     if c.non_negative("base.speed", spec.speed) {
         speed_within_bound(c, "base.speed", spec.speed);
     }
@@ -362,6 +362,23 @@ fn ship_motion(c: &mut Checker, spec: &ShipSpec, gravity: f64) -> Option<ShipMot
         motions: motions?,
     };
     report(c, prefix, ShipMotion::new(config))
+}
+
+/// The largest angle a base's `_deg` field may hold, degrees: beyond a million degrees (2,778
+/// turns) an angle is a typo, and its sine no longer means what was written (1e300 degrees has
+/// no meaningful remainder by 360, and was refused far away, at `tether.initial_length`).
+pub const MAX_ANGLE_DEG: f64 = 1e6;
+
+/// A finite angle in degrees, at most [`MAX_ANGLE_DEG`] in magnitude, refused at `path`.
+fn angle_within_bound(c: &mut Checker, path: &str, degrees: f64) {
+    if c.finite(path, degrees) && degrees.abs() > MAX_ANGLE_DEG {
+        c.fail(
+            path,
+            format!(
+                "must lie within +-{MAX_ANGLE_DEG:e} degrees (tmav_scenario::MAX_ANGLE_DEG), got {degrees:e}"
+            ),
+        );
+    }
 }
 
 fn listed_motions(c: &mut Checker, spec: &ListedWavesSpec) -> Option<ShipMotions> {
@@ -399,9 +416,12 @@ fn sinusoids(
         .enumerate()
         .map(|(i, &[amplitude, angular_frequency, phase_deg])| {
             let path = format!("base.waves.{name}[{i}]");
-            c.non_negative(&format!("{path}.{amplitude_field}"), amplitude);
+            let amplitude_path = format!("{path}.{amplitude_field}");
+            if c.non_negative(&amplitude_path, amplitude) && amplitude_field.ends_with("_deg") {
+                angle_within_bound(c, &amplitude_path, amplitude);
+            }
             c.non_negative(&format!("{path}.angular_frequency"), angular_frequency);
-            c.finite(&format!("{path}.phase_deg"), phase_deg);
+            angle_within_bound(c, &format!("{path}.phase_deg"), phase_deg);
             Sinusoid {
                 amplitude: amplitude * scale,
                 angular_frequency,

@@ -566,6 +566,36 @@ fn huge_waves_are_refused_with_a_readable_height() {
     refused(|v| insert(v, "", "base", ship.clone()), "base.waves", &["z = -1e300 m", "below"]);
 }
 
+/// A start time and ship angles of 1e300 ran (the start time) or were refused at
+/// `tether.initial_length` (the heading): each is refused at its own field with its bound,
+/// printed as 1e300.
+#[test]
+fn huge_base_times_and_angles_are_refused_at_their_field() {
+    let mut late = truck();
+    late["start_time"] = json!(1e300);
+    refused(
+        |v| insert(v, "", "base", late.clone()),
+        "base.start_time",
+        &["at most 1e9 s (tmav_base::MAX_START_TIME)", "got 1e300 s"],
+    );
+    let ship = |heading: f64, phase: f64| {
+        let roll = json!([{"amplitude_deg": 2.0, "angular_frequency": 0.8, "phase_deg": phase}]);
+        json!({
+            "kind": "ship", "position": [0.0, 0.0, 0.0], "heading_deg": heading, "speed": 0.0,
+            "waves": {"kind": "listed", "surge": [], "sway": [], "heave": [], "roll": roll,
+                      "pitch": [], "yaw": []}
+        })
+    };
+    let rule = ["within +-1e6 degrees (tmav_scenario::MAX_ANGLE_DEG)", "got 1e300"];
+    refused(|v| insert(v, "", "base", ship(1e300, 0.0)), "base.heading_deg", &rule);
+    refused(|v| insert(v, "", "base", ship(-1e300, 0.0)), "base.heading_deg", &["got -1e300"]);
+    refused(|v| insert(v, "", "base", ship(0.0, 1e300)), "base.waves.roll[0].phase_deg", &rule);
+    // A million degrees is allowed.
+    let mut value = document();
+    insert(&mut value, "", "base", ship(1e6, -1e6));
+    assert!(Scenario::from_json(&value.to_string()).is_ok());
+}
+
 #[test]
 fn acceleration_feedforward_to_the_paper_law() {
     refused(
