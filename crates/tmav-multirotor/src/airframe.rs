@@ -322,6 +322,9 @@ fn validate_properties(index: usize, p: &RotorProperties) -> Result<(), Airframe
         if !(value.is_finite() && value >= 0.0) {
             return Err(AirframeError::Negative { index, field, value });
         }
+        if value > crate::MAX_MOTOR_TIME_CONSTANT {
+            return Err(AirframeError::SlowMotor { index, field, value });
+        }
     }
     if !(p.speed_min.is_finite() && p.speed_min >= 0.0) {
         return Err(AirframeError::Negative { index, field: "speed_min", value: p.speed_min });

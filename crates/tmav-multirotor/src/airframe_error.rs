@@ -56,6 +56,15 @@ impl std::fmt::Display for RankDeficiency {
 pub enum AirframeError {
     /// An airframe needs rotors.
     NoRotors,
+    /// A rotor's motor time constant is above [`crate::MAX_MOTOR_TIME_CONSTANT`].
+    SlowMotor {
+        /// The rotor, 0-based.
+        index: usize,
+        /// `motor.time_constant_up` or `motor.time_constant_down`.
+        field: &'static str,
+        /// Its value, s.
+        value: f64,
+    },
     /// A rotor's `field` must be positive and finite.
     NotPositive {
         /// 0-based rotor index.
@@ -118,6 +127,12 @@ impl std::fmt::Display for AirframeError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             AirframeError::NoRotors => write!(f, "an airframe needs at least one rotor"),
+            AirframeError::SlowMotor { index, field, value } => write!(
+                f,
+                "rotor {}: {field} must be at most {:e} s (tmav_multirotor::MAX_MOTOR_TIME_CONSTANT), got {value:e} s",
+                index + 1,
+                crate::MAX_MOTOR_TIME_CONSTANT
+            ),
             AirframeError::NotPositive { index, field, value } => {
                 write!(f, "rotor {}: {field} must be positive and finite, got {value}", index + 1)
             }

@@ -57,4 +57,7 @@ pub use glam;
 
 pub use body::{ParamsError, RigidBodyParams, RigidBodyState, Wrench, state_derivative};
 pub use ground::GroundPlane;
-pub use rotor::{MotorDecay, MotorLag, Rotor, RotorCondition, RotorDrag, RotorProperties, Spin};
+pub use rotor::{
+    MAX_MOTOR_TIME_CONSTANT, MotorDecay, MotorLag, Rotor, RotorCondition, RotorDrag,
+    RotorProperties, Spin,
+};

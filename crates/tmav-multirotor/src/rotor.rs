@@ -3,6 +3,10 @@
 
 use glam::DVec3;
 
+/// The slowest motor, s: a first-order lag of 1000 s is ten thousand times a real motor's
+/// 0.02-0.1 s, and would not reach its command within any flight.
+pub const MAX_MOTOR_TIME_CONSTANT: f64 = 1e3;
+
 /// Which way a rotor turns, seen from above (looking down body -Z in the FLU body frame).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Spin {

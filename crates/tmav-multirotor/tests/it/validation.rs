@@ -112,6 +112,13 @@ fn bad_rotor_fields_are_refused_and_named() {
             RotorProperties { drag: RotorDrag::Linear { coefficient: -1e-4 }, ..good },
             "drag.coefficient",
         ),
+        (
+            RotorProperties {
+                motor: MotorLag { time_constant_up: 1e300, time_constant_down: 0.04 },
+                ..good
+            },
+            "motor.time_constant_up must be at most 1e3 s (tmav_multirotor::MAX_MOTOR_TIME_CONSTANT), got 1e300 s",
+        ),
     ];
     for (properties, field) in cases {
         let mut rotors = quad_plus([Ccw, Cw, Ccw, Cw]);

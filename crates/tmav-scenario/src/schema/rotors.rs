@@ -302,14 +302,30 @@ pub(crate) fn validate(
     }))
 }
 
+/// A motor time constant: not negative, at most tmav-multirotor's bound.
+fn motor_time_constant(c: &mut Checker, path: &str, value: f64) -> bool {
+    let bound = tmav_multirotor::MAX_MOTOR_TIME_CONSTANT;
+    if !c.non_negative(path, value) {
+        return false;
+    }
+    if value > bound {
+        c.fail(
+            path,
+            format!("must be at most {bound:e} s (tmav_multirotor::MAX_MOTOR_TIME_CONSTANT), got {value:e} s"),
+        );
+        return false;
+    }
+    true
+}
+
 fn properties(c: &mut Checker, spec: &RotorSpec) -> Option<RotorProperties> {
     let path = format!("{PATH}.rotor");
     let valid = c.positive(&format!("{path}.thrust_coefficient"), spec.thrust_coefficient)
         & c.positive(&format!("{path}.torque_coefficient"), spec.torque_coefficient)
         & c.non_negative(&format!("{path}.speed_min"), spec.speed_min)
         & c.positive(&format!("{path}.speed_max"), spec.speed_max)
-        & c.non_negative(&format!("{path}.time_constant_up"), spec.time_constant_up)
-        & c.non_negative(&format!("{path}.time_constant_down"), spec.time_constant_down);
+        & motor_time_constant(c, &format!("{path}.time_constant_up"), spec.time_constant_up)
+        & motor_time_constant(c, &format!("{path}.time_constant_down"), spec.time_constant_down);
     if spec.speed_min >= spec.speed_max {
         c.fail(
             format!("{path}.speed_min"),
@@ -473,7 +489,15 @@ fn failures(
         let detection_delay = match &spec.detection {
             DetectionSpec::Never => None,
             DetectionSpec::After(DelaySpec { delay }) => {
-                c.non_negative(&format!("{path}.detection.delay"), *delay);
+                let delay_path = format!("{path}.detection.delay");
+                if c.non_negative(&delay_path, *delay) && *delay > duration {
+                    c.fail(
+                        delay_path,
+                        format!(
+                            "must lie within the run, [0, {duration}] s (a later detection is none: use detection never), got {delay:e} s"
+                        ),
+                    );
+                }
                 Some(*delay)
             }
         };

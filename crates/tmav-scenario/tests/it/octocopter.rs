@@ -247,6 +247,27 @@ fn bad_airframes_and_failures_are_refused_with_the_field_path() {
 /// A layout's bad numbers are refused at their own field, with the rule: a negative arm at
 /// `layout.arm_length` (it was named `layout` alone), and lengths and rotor strengths so large
 /// that the rank test overflowed (an arm of 1e308 m, or a thrust coefficient of 1e300, were
+/// A motor time constant and a detection delay of 1e300 ran: the time constant is refused
+/// with tmav-multirotor's bound, the delay as later than the run (70 s), both at their field
+/// and printed as 1e300.
+#[test]
+fn huge_motor_lags_and_detection_delays_are_refused_at_their_field() {
+    refused(
+        with_airframe(|a| a.rotor.time_constant_down = 1e300),
+        "vehicle.rotors.rotor.time_constant_down",
+        "must be at most 1e3 s (tmav_multirotor::MAX_MOTOR_TIME_CONSTANT), got 1e300 s",
+    );
+    let late = FailureSpec {
+        detection: DetectionSpec::After(DelaySpec { delay: 1e300 }),
+        ..failure(20.0, 1)
+    };
+    refused(
+        with_airframe(|a| a.failures = vec![late.clone()]),
+        "vehicle.rotors.failures[0].detection.delay",
+        "must lie within the run, [0, 70] s (a later detection is none: use detection never), got 1e300 s",
+    );
+}
+
 /// refused before as rotors that "cannot control the vehicle", with `det = NaN` or 0).
 #[test]
 fn huge_or_negative_rotor_numbers_are_refused_at_their_field() {
