@@ -48,12 +48,14 @@ impl std::fmt::Display for RunError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             RunError::Diverged { time, state, value, reason } => {
+                let value = Readable(*value);
                 write!(f, "simulation diverged at t = {time} s: state {state} = {value} ({reason})")
             }
             RunError::Tether { time, error } => {
                 write!(f, "the lumped-mass tether stopped the run at t = {time} s: {error}")
             }
             RunError::Command { time, name, value: Some(value), rule } => {
+                let value = Readable(*value);
                 write!(f, "controller returned {name} = {value} at t = {time:.3} s ({rule})")
             }
             RunError::Command { time, name, value: None, rule } => {
@@ -67,3 +69,51 @@ impl std::fmt::Display for RunError {
 }
 
 impl std::error::Error for RunError {}
+
+/// A value as a message shows it: as `Display` does within `[1e-4, 1e6)` in magnitude (and 0,
+/// and the non-finite), in scientific form beyond, where a diverging state (`1e300`) would
+/// otherwise print as hundreds of digits.
+struct Readable(f64);
+
+impl std::fmt::Display for Readable {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let magnitude = self.0.abs();
+        if !self.0.is_finite() || magnitude == 0.0 || (1e-4..1e6).contains(&magnitude) {
+            write!(f, "{}", self.0)
+        } else {
+            write!(f, "{:e}", self.0)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::RunError;
+
+    /// A diverged state of 1e300 prints as `-1e300`, not 301 digits; ordinary values and
+    /// NaN print as before.
+    #[test]
+    fn huge_values_print_in_scientific_form() {
+        let diverged = |value| RunError::Diverged {
+            time: 2.5,
+            state: "tether.length",
+            value,
+            reason: "must stay finite",
+        };
+        assert_eq!(
+            diverged(-1e300).to_string(),
+            "simulation diverged at t = 2.5 s: state tether.length = -1e300 (must stay finite)"
+        );
+        assert!(diverged(12.75).to_string().contains("= 12.75 ("));
+        assert!(diverged(0.0).to_string().contains("= 0 ("));
+        assert!(diverged(f64::NAN).to_string().contains("= NaN ("));
+        assert!(diverged(3e-9).to_string().contains("= 3e-9 ("));
+        let command = RunError::Command {
+            time: 1.0,
+            name: "reel_in_speed",
+            value: Some(2.5e12),
+            rule: "must be within the winch's range".to_owned(),
+        };
+        assert!(command.to_string().starts_with("controller returned reel_in_speed = 2.5e12 at"));
+    }
+}
