@@ -54,16 +54,6 @@ pub(crate) fn scenario_error(py: Python<'_>, errors: &[(String, String)]) -> PyE
     }
 }
 
-/// `tmav.ScenarioError` for the errors of a scenario's validation.
-pub(crate) fn from_scenario_errors(
-    py: Python<'_>,
-    errors: &[tmav_scenario::ScenarioError],
-) -> PyErr {
-    let pairs: Vec<(String, String)> =
-        errors.iter().map(|e| (e.path.clone(), e.rule.clone())).collect();
-    scenario_error(py, &pairs)
-}
-
 /// The simulated time at which a run stopped.
 pub(crate) fn run_error_time(error: &RunError) -> f64 {
     match error {

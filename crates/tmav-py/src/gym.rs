@@ -15,6 +15,7 @@ use crate::errors::scenario_error;
 use crate::hover::{
     HoverBatch, HoverEnv, HoverError, HoverTask, OBSERVATION_SIZE, Rows, Variation,
 };
+use crate::readable::Readable;
 use crate::scenario::PyScenario;
 
 fn hover_error(py: Python<'_>, error: HoverError) -> PyErr {
@@ -52,7 +53,10 @@ fn task(
             py,
             HoverError {
                 path: "tilt_max_deg".into(),
-                rule: format!("must lie strictly between 0 and 90 degrees, got {tilt_max_deg}"),
+                rule: format!(
+                    "must lie strictly between 0 and 90 degrees, got {}",
+                    Readable(tilt_max_deg)
+                ),
             },
         ));
     }
@@ -74,7 +78,8 @@ fn task(
 }
 
 /// The setting `name`, which must be `kind` (a wrong type or a negative whole number is
-/// refused naming the setting, as a value out of its range is by the task's validation).
+/// refused naming the setting, as a value out of its range is by the task's validation; a
+/// bool is a `TypeError`).
 fn setting<'py, T: for<'a> FromPyObject<'a, 'py>>(
     py: Python<'py>,
     settings: &Bound<'py, PyDict>,
@@ -84,13 +89,15 @@ fn setting<'py, T: for<'a> FromPyObject<'a, 'py>>(
     let value = settings.get_item(name)?.ok_or_else(|| {
         pyo3::exceptions::PyKeyError::new_err(format!("missing setting {name:?}"))
     })?;
-    value.extract().map_err(|_| {
+    let rule = || {
         let got = value.repr().map_or_else(|_| "?".to_owned(), |r| r.to_string());
-        hover_error(
-            py,
-            HoverError { path: name.into(), rule: format!("must be {kind}, got {got}") },
-        )
-    })
+        format!("must be {kind}, got {got}")
+    };
+    // Every setting is a number: `frame_skip=True` is a slip, not the number 1.
+    if value.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!("{name} {}", rule())));
+    }
+    value.extract().map_err(|_| hover_error(py, HoverError { path: name.into(), rule: rule() }))
 }
 
 /// One vehicle of the hover task.

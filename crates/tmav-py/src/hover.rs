@@ -27,6 +27,8 @@ use tmav_control::{
 use tmav_scenario::{Plant, Scenario, ScenarioSpec};
 use tmav_sim::Reference;
 
+use crate::readable::Readable;
+
 /// Entries of the observation vector.
 pub const OBSERVATION_SIZE: usize = 11;
 
@@ -190,7 +192,10 @@ impl HoverTask {
         ];
         for (name, value) in positive {
             if !(value.is_finite() && value > 0.0) {
-                return Err(HoverError::new(name, format!("must be positive, got {value}")));
+                return Err(HoverError::new(
+                    name,
+                    format!("must be positive, got {}", Readable(value)),
+                ));
             }
         }
         if self.tilt_max >= std::f64::consts::FRAC_PI_2 {
@@ -202,7 +207,10 @@ impl HoverTask {
             ("termination_penalty", self.termination_penalty),
         ] {
             if !value.is_finite() {
-                return Err(HoverError::new(name, format!("must be finite, got {value}")));
+                return Err(HoverError::new(
+                    name,
+                    format!("must be finite, got {}", Readable(value)),
+                ));
             }
         }
         if let Some(speed) = self.max_reel_speed
@@ -210,7 +218,7 @@ impl HoverTask {
         {
             return Err(HoverError::new(
                 "max_reel_speed",
-                format!("must be positive, got {speed}"),
+                format!("must be positive, got {}", Readable(speed)),
             ));
         }
         if self.frame_skip == 0 {
@@ -235,7 +243,11 @@ impl HoverTask {
         if !(low.is_finite() && high.is_finite() && low <= high) {
             return Err(HoverError::new(
                 path,
-                format!("the range must be finite with low <= high, got [{low}, {high}]"),
+                format!(
+                    "the range must be finite with low <= high, got [{}, {}]",
+                    Readable(low),
+                    Readable(high)
+                ),
             ));
         }
         let integer = tmav_sweep::FieldPath::parse(path)

@@ -14,6 +14,8 @@ use tmav_control::{
     Target, TetherObservation,
 };
 
+use crate::readable::Readable;
+
 type Vector = (f64, f64, f64);
 
 fn tuple(v: DVec3) -> Vector {
@@ -94,7 +96,7 @@ impl PyObservation {
         let elided = |present: bool| if present { "..." } else { "None" };
         format!(
             "Observation(time={}, position={:?}, velocity={:?}, tether={}, base={})",
-            o.time,
+            Readable(o.time),
             self.position(),
             self.velocity(),
             elided(o.tether.is_some()),
@@ -153,7 +155,7 @@ impl PyBaseObservation {
             "BaseObservation(position={:?}, velocity={:?}, heading={})",
             self.position(),
             self.velocity(),
-            self.base.heading
+            Readable(self.base.heading)
         )
     }
 }
@@ -323,7 +325,9 @@ impl ThrustNormal {
     fn __repr__(&self) -> String {
         format!(
             "ThrustNormal(thrust={}, normal={:?}, reel_in_speed={:?})",
-            self.thrust, self.normal, self.reel_in_speed
+            Readable(self.thrust),
+            self.normal,
+            self.reel_in_speed
         )
     }
 }

@@ -7,16 +7,20 @@
 //!   NumPy arrays (`result`).
 //! - `simulation`: `tmav.Simulation`, the stepping simulation flying a Python controller
 //!   through `tmav_control::Controller`; `interface`: the observation and command classes.
+//! - `arguments`: whole-number arguments, refused naming the argument and the rule.
 //! - `model`: the tether's coefficients and tension, `G(s)`, the tension loop, gain design.
+//! - `readable`: huge and tiny numbers in reprs and messages with an exponent (`1e300`).
 //! - [`hover`]: the Gymnasium task in plain Rust (one vehicle, and a batch on a thread pool);
 //!   `gym`: its Python classes, wrapped by `tmav/gym.py`.
 
 pub mod hover;
 
+mod arguments;
 mod errors;
 mod gym;
 mod interface;
 mod model;
+mod readable;
 mod result;
 mod run;
 mod scenario;

@@ -5,8 +5,12 @@
 
 use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArrayLike1, PyArrayLikeDyn, PyArrayMethods};
 use pyo3::prelude::*;
+use pyo3::types::{PyFloat, PyInt};
 use tmav_plot::TensionLoopResponse;
 use tmav_tether::{Complex64, TetherMaterial, ViscoelasticCoefficients};
+
+use crate::arguments::whole_number;
+use crate::readable::Readable;
 
 fn value_error(message: impl std::fmt::Display) -> PyErr {
     pyo3::exceptions::PyValueError::new_err(message.to_string())
@@ -44,7 +48,10 @@ impl PyTetherMaterial {
     /// The coefficients `ka, kb, da` of an unstretched length `length` (m), eq. 12.
     fn coefficients(&self, length: f64) -> PyResult<PyTetherCoefficients> {
         if !(length.is_finite() && length > 0.0) {
-            return Err(value_error(format!("length must be positive and finite, got {length}")));
+            return Err(value_error(format!(
+                "length must be positive and finite, got {}",
+                Readable(length)
+            )));
         }
         Ok(PyTetherCoefficients { coefficients: self.material.coefficients(length) })
     }
@@ -77,10 +84,10 @@ impl PyTetherMaterial {
         let m = &self.material;
         format!(
             "TetherMaterial(diameter={}, parallel_modulus={}, series_modulus={}, viscosity={})",
-            m.diameter(),
-            m.parallel_modulus(),
-            m.series_modulus(),
-            m.viscosity()
+            Readable(m.diameter()),
+            Readable(m.parallel_modulus()),
+            Readable(m.series_modulus()),
+            Readable(m.viscosity())
         )
     }
 }
@@ -94,8 +101,24 @@ pub(crate) struct PyTetherCoefficients {
     coefficients: ViscoelasticCoefficients,
 }
 
-/// `f` of each element of `values`, a float or anything NumPy reads as an array of floats
-/// (a list, an integer array, any shape; the result has its shape).
+/// Refuses `values` (the argument `name`) with a `TypeError` if NumPy reads it as complex
+/// numbers, whose imaginary parts the conversion to floats would silently drop (with only
+/// NumPy's `ComplexWarning`). A Python float or int passes at once.
+fn refuse_complex(py: Python<'_>, values: &Bound<'_, PyAny>, name: &str) -> PyResult<()> {
+    if values.is_exact_instance_of::<PyFloat>() || values.is_exact_instance_of::<PyInt>() {
+        return Ok(());
+    }
+    let dtype = py.import("numpy")?.call_method1("asarray", (values,))?.getattr("dtype")?;
+    if dtype.getattr("kind")?.extract::<String>()? == "c" {
+        return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+            "{name} must be real numbers, got dtype {dtype}"
+        )));
+    }
+    Ok(())
+}
+
+/// `f` of each element of `values`, a float or anything NumPy reads as an array of real
+/// numbers (a list, an integer array, any shape; the result has its shape).
 fn elementwise<'py>(
     py: Python<'py>,
     values: &Bound<'py, PyAny>,
@@ -146,7 +169,8 @@ impl PyTetherCoefficients {
         for (name, value) in [("ka", ka), ("kb", kb), ("da", da)] {
             if !(value.is_finite() && value > 0.0) {
                 return Err(value_error(format!(
-                    "{name} must be positive and finite, got {value}"
+                    "{name} must be positive and finite, got {}",
+                    Readable(value)
                 )));
             }
         }
@@ -181,14 +205,17 @@ impl PyTetherCoefficients {
         inner: f64,
     ) -> PyResult<Bound<'py, PyAny>> {
         if !inner.is_finite() {
-            return Err(value_error(format!("inner must be finite, got {inner}")));
+            return Err(value_error(format!("inner must be finite, got {}", Readable(inner))));
         }
         let c = self.coefficients;
+        refuse_complex(py, elongation, "elongation")?;
         // NaN in, NaN out (as NumPy's functions do), not the zero of a slack tether.
         elementwise(
             py,
             elongation,
-            |delta| if delta.is_nan() { delta } else { c.tension(delta, inner) },
+            |delta| {
+                if delta.is_nan() { delta } else { c.tension(delta, inner) }
+            },
         )
     }
 
@@ -221,9 +248,12 @@ impl PyTetherCoefficients {
     fn frequency_response<'py>(
         &self,
         py: Python<'py>,
-        angular_frequency: PyArrayLike1<'py, f64, AllowTypeChange>,
+        angular_frequency: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<Complex64>>> {
         let c = self.coefficients;
+        refuse_complex(py, angular_frequency, "angular_frequency")?;
+        let angular_frequency: PyArrayLike1<'py, f64, AllowTypeChange> =
+            angular_frequency.extract()?;
         let out = angular_frequency
             .as_array()
             .iter()
@@ -265,11 +295,22 @@ impl PyTetherCoefficients {
 
     /// The tension loop under eq. 25 (`U = kp (T* - T)`, the vehicle held still) with gain
     /// `gain` (m/(s N)): `H = kp G / (1 + kp G)`, its poles and zeros and both responses over
-    /// a log-spaced grid.
-    #[pyo3(signature = (gain, points_per_decade = 20))]
-    fn tension_loop(&self, gain: f64, points_per_decade: usize) -> PyResult<PyTensionLoop> {
+    /// a log-spaced grid of `points_per_decade` points a decade (1 to 10,000).
+    #[pyo3(signature = (gain, points_per_decade = None), text_signature = "($self, gain, points_per_decade=20)")]
+    fn tension_loop(
+        &self,
+        gain: f64,
+        points_per_decade: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<PyTensionLoop> {
+        // More than 10,000 a decade is no finer a plot, and 10**12 would exhaust memory.
+        let rule = "a whole number from 1 to 10,000";
+        let points_per_decade = points_per_decade
+            .map_or(Ok(20), |n| whole_number(n, "points_per_decade", 1..=10_000, rule))?;
         if !(gain.is_finite() && gain > 0.0) {
-            return Err(value_error(format!("gain must be positive and finite, got {gain}")));
+            return Err(value_error(format!(
+                "gain must be positive and finite, got {}",
+                Readable(gain)
+            )));
         }
         Ok(PyTensionLoop {
             response: TensionLoopResponse::new(self.coefficients, gain, points_per_decade),
@@ -278,7 +319,12 @@ impl PyTetherCoefficients {
 
     fn __repr__(&self) -> String {
         let c = &self.coefficients;
-        format!("TetherCoefficients(ka={}, kb={}, da={})", c.ka, c.kb, c.da)
+        format!(
+            "TetherCoefficients(ka={}, kb={}, da={})",
+            Readable(c.ka),
+            Readable(c.kb),
+            Readable(c.da)
+        )
     }
 }
 
@@ -386,12 +432,12 @@ impl PyGainDesign {
     fn __repr__(&self) -> String {
         format!(
             "GainDesign(overshoot={}, peak_time={}, damping_ratio={}, natural_frequency={}, stiffness_gain={}, damping_gain={})",
-            self.overshoot,
-            self.peak_time,
-            self.damping_ratio,
-            self.natural_frequency,
-            self.stiffness_gain,
-            self.damping_gain
+            Readable(self.overshoot),
+            Readable(self.peak_time),
+            Readable(self.damping_ratio),
+            Readable(self.natural_frequency),
+            Readable(self.stiffness_gain),
+            Readable(self.damping_gain)
         )
     }
 }

@@ -5,6 +5,7 @@ use pyo3::prelude::*;
 use rayon::prelude::*;
 use tmav_scenario::{RunError, Scenario};
 
+use crate::arguments::whole_number;
 use crate::errors::simulation_error;
 use crate::result::RunParts;
 use crate::scenario::PyScenario;
@@ -55,16 +56,18 @@ pub(crate) fn run(py: Python<'_>, scenario: PyRef<'_, PyScenario>) -> PyResult<P
 pub(crate) fn run_many(
     py: Python<'_>,
     scenarios: &Bound<'_, PyAny>,
-    threads: Option<i64>,
+    threads: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Vec<Py<PyAny>>> {
     let threads = threads
-        .map(|n| usize::try_from(n).ok().filter(|&n| n > 0).ok_or(n))
-        .transpose()
-        .map_err(|n| {
-            pyo3::exceptions::PyValueError::new_err(format!(
-                "threads must be at least 1 (or None for one per core), got {n}"
-            ))
-        })?;
+        .map(|n| {
+            whole_number(
+                n,
+                "threads",
+                1..=usize::MAX,
+                "at least 1 (a whole number, or None for one per core)",
+            )
+        })
+        .transpose()?;
     let pool = crate::hover::thread_pool(threads)
         .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
     // Any iterable of scenarios (a list, a generator).

@@ -8,8 +8,9 @@ use pyo3::types::PyDict;
 use serde_json::Value;
 use tmav_scenario::Scenario;
 
-use crate::errors::{from_scenario_errors, scenario_error};
+use crate::errors::scenario_error;
 use crate::model::PyTetherMaterial;
+use crate::readable::Readable;
 
 /// A validated scenario: every field of the file, checked. Build one with `from_file`,
 /// `from_json` or `from_dict`; bad input raises `tmav.ScenarioError` with the field path.
@@ -19,10 +20,21 @@ pub(crate) struct PyScenario {
 }
 
 impl PyScenario {
-    fn parse(py: Python<'_>, text: &str) -> PyResult<Self> {
-        Scenario::from_json(text)
-            .map(|scenario| Self { scenario })
-            .map_err(|errors| from_scenario_errors(py, &errors))
+    /// The scenario in `text`; a refusal's message starts with `source` (the file's name, or
+    /// `<json text>`) when there is one.
+    fn parse(py: Python<'_>, text: &str, source: Option<&str>) -> PyResult<Self> {
+        Scenario::from_json(text).map(|scenario| Self { scenario }).map_err(|errors| {
+            let pairs: Vec<(String, String)> = errors.iter().map(located).collect();
+            let error = scenario_error(py, &pairs);
+            let Some(source) = source else { return error };
+            let value = error.value(py);
+            let message = format!("{source}: {value}");
+            // Keep the class and the attributes; name the source in the message.
+            match value.setattr("args", (message,)) {
+                Ok(()) => error,
+                Err(e) => e,
+            }
+        })
     }
 
     /// The file's document, as `to_dict` gives it.
@@ -39,21 +51,13 @@ impl PyScenario {
     #[staticmethod]
     fn from_file(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
         let text = read_text(&path)?;
-        Self::parse(py, &text).map_err(|error| {
-            let value = error.value(py);
-            let message = format!("{}: {}", path.display(), value);
-            // Keep the class and the attributes; name the file in the message.
-            match value.setattr("args", (message,)) {
-                Ok(()) => error,
-                Err(e) => e,
-            }
-        })
+        Self::parse(py, &text, Some(&path.display().to_string()))
     }
 
-    /// The scenario in the JSON text `text`.
+    /// The scenario in the JSON text `text` (a refusal's message starts `<json text>: `).
     #[staticmethod]
     fn from_json(py: Python<'_>, text: &str) -> PyResult<Self> {
-        Self::parse(py, text)
+        Self::parse(py, text, Some(JSON_TEXT))
     }
 
     /// The scenario in `document`, a dict shaped like the file (as `to_dict` returns it);
@@ -70,7 +74,7 @@ impl PyScenario {
         let kwargs = pyo3::types::PyDict::new(py);
         kwargs.set_item("default", py.import("tmav._convert")?.getattr("json_default")?)?;
         let text: String = json.call_method("dumps", (document,), Some(&kwargs))?.extract()?;
-        Self::parse(py, &text)
+        Self::parse(py, &text, None)
     }
 
     /// The scenario as a dict shaped like the file (every field, as validated).
@@ -108,7 +112,7 @@ impl PyScenario {
         }
         let text = serde_json::to_string(&document)
             .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))?;
-        Self::parse(py, &text)
+        Self::parse(py, &text, None)
     }
 
     /// The scenario's name.
@@ -190,8 +194,8 @@ impl PyScenario {
         format!(
             "Scenario(name={:?}, duration={} s, dt={} s{})",
             self.scenario.name(),
-            self.scenario.duration(),
-            self.scenario.dt(),
+            Readable(self.scenario.duration()),
+            Readable(self.scenario.dt()),
             if self.scenario.needs_program() {
                 format!(", external={:?}", self.scenario.program_parts())
             } else {
@@ -199,6 +203,24 @@ impl PyScenario {
             }
         )
     }
+}
+
+/// Where `Scenario.from_json`'s text came from, for its messages (a file's are its name).
+const JSON_TEXT: &str = "<json text>";
+
+/// A refusal's path and rule as a message shows them. A syntax error has no field path
+/// (serde's `?` stands for the key it could not read), and its position leads:
+/// `line 1 column 2: key must be a string` rather than `?: key must be a string at line 1
+/// column 2`.
+fn located(error: &tmav_scenario::ScenarioError) -> (String, String) {
+    let unread = error.path.strip_suffix('?');
+    let path = unread.map_or(error.path.as_str(), |p| p.trim_end_matches('.'));
+    let position = error.rule.rfind(" at line ").filter(|_| unread.is_some() || path.is_empty());
+    let rule = match position {
+        Some(at) => format!("{}: {}", &error.rule[at + 4..], &error.rule[..at]),
+        None => error.rule.clone(),
+    };
+    (path.to_owned(), rule)
 }
 
 /// Reads `path` as text (`FileNotFoundError` or `OSError` naming the file when it cannot).

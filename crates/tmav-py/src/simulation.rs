@@ -15,8 +15,10 @@ use tmav_control::{Command, Controller, Observation, Target};
 use tmav_scenario::{Recording, RunError, RunOutput, Scenario};
 use tmav_sim::NoProgram;
 
+use crate::arguments::whole_number;
 use crate::errors::{ControllerError, simulation_error, timed};
 use crate::interface::{PyObservation, PyTarget, command_of};
+use crate::readable::Readable;
 use crate::result::RunParts;
 use crate::scenario::PyScenario;
 
@@ -285,18 +287,17 @@ fn stop_error(py: Python<'_>, name: &str, stepping: &mut Stepping, error: &RunEr
     let Some((time, cause)) = failure else {
         return simulation_error(py, &format!("{name}: "), error);
     };
-    // Ctrl-C and SystemExit pass through as they are.
+    controller_error(py, &format!("{name}: the controller failed at t = {time:.3} s"), time, cause)
+}
+
+/// `tmav.ControllerError` reading `{what}: {cause!r}` at `time`, `cause` as its `__cause__`;
+/// Ctrl-C and SystemExit pass through as they are.
+fn controller_error(py: Python<'_>, what: &str, time: f64, cause: PyErr) -> PyErr {
     if !cause.is_instance_of::<pyo3::exceptions::PyException>(py) {
         return cause;
     }
-    let raised = timed::<ControllerError>(
-        py,
-        format!(
-            "{name}: the controller failed at t = {time:.3} s: {}",
-            cause.value(py).repr().map_or_else(|_| cause.to_string(), |r| r.to_string())
-        ),
-        time,
-    );
+    let shown = cause.value(py).repr().map_or_else(|_| cause.to_string(), |r| r.to_string());
+    let raised = timed::<ControllerError>(py, format!("{what}: {shown}"), time);
     raised.set_cause(py, Some(cause));
     raised
 }
@@ -329,13 +330,10 @@ impl PySimulation {
 
     /// One control step (or `count` of them, fewer at the end). A run that stops raises
     /// `tmav.SimulationError` (`tmav.ControllerError` when the controller failed).
-    #[pyo3(signature = (count = 1))]
-    fn step(&mut self, py: Python<'_>, count: i64) -> PyResult<()> {
-        let count = usize::try_from(count).map_err(|_| {
-            pyo3::exceptions::PyValueError::new_err(format!(
-                "count must be a whole number of steps, at least 0, got {count}"
-            ))
-        })?;
+    #[pyo3(signature = (count = None), text_signature = "($self, count=1)")]
+    fn step(&mut self, py: Python<'_>, count: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+        let rule = "a whole number of steps, at least 0";
+        let count = count.map_or(Ok(1), |n| whole_number(n, "count", 0..=usize::MAX, rule))?;
         self.state().advance(py, count)
     }
 
@@ -367,7 +365,8 @@ impl PySimulation {
     }
 
     /// Back to t = 0: the plant rebuilt, the built-in laws and the controller reset (its
-    /// `reset()` called), the records cleared.
+    /// `reset()` called), the records cleared. An exception in the controller's `reset()`
+    /// raises `tmav.ControllerError` (the original as its `__cause__`, `time` 0).
     fn reset(&mut self, py: Python<'_>) -> PyResult<()> {
         let state = self.state();
         state.result = None;
@@ -381,10 +380,11 @@ impl PySimulation {
             }
         }
         if let Some(Stepping::Program(simulation)) = &mut state.stepping
-            && let Some((_, error)) =
+            && let Some((time, cause)) =
                 simulation.program_mut().and_then(PythonController::take_failure)
         {
-            return Err(error);
+            let what = format!("{}: the controller's reset() failed", state.scenario.name());
+            return Err(controller_error(py, &what, time, cause));
         }
         Ok(())
     }
@@ -469,8 +469,9 @@ impl PySimulation {
             }
         };
         format!(
-            "Simulation({:?}, time={time} s, n_steps={}{finished})",
+            "Simulation({:?}, time={} s, n_steps={}{finished})",
             state.scenario.name(),
+            Readable(time),
             state.scenario.n_steps()
         )
     }

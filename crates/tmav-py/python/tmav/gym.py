@@ -36,7 +36,7 @@ from typing import Any, Dict, List, Optional, Sequence, Union
 import gymnasium
 import numpy as np
 from gymnasium import spaces
-from gymnasium.error import ResetNeeded
+from gymnasium.error import ClosedEnvironmentError, ResetNeeded
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
@@ -199,7 +199,9 @@ class TetheredHoverEnv(gymnasium.Env):
 class TetheredHoverVectorEnv(VectorEnv):
     """``num_envs`` vehicles of ``tmav/TetheredHover-v0`` stepped together in Rust on
     ``threads`` threads (``None``: one per core) with the GIL released; next-step autoreset.
-    The other arguments are ``TetheredHoverEnv``'s. ``infos`` are empty dicts.
+    The other arguments are ``TetheredHoverEnv``'s. ``infos`` are empty dicts. ``close()``
+    frees the vehicles and the threads; ``step`` and ``reset`` then raise Gymnasium's
+    ``ClosedEnvironmentError``, as its own vector environments do.
     """
 
     metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": []}
@@ -234,6 +236,7 @@ class TetheredHoverVectorEnv(VectorEnv):
         seed: Optional[Union[int, Sequence[Optional[int]]]] = None,
         options: Optional[dict] = None,
     ):
+        self._check_open()
         seeds: List[Optional[int]]
         one_seed = isinstance(seed, numbers.Integral) and not isinstance(seed, bool)
         if one_seed:
@@ -280,6 +283,7 @@ class TetheredHoverVectorEnv(VectorEnv):
         return mask.tolist()
 
     def step(self, actions):
+        self._check_open()
         # float32 (the action space's type) goes to Rust as it is and is widened there, like
         # any other type here: exactly, as a single environment's step widens it.
         actions = _real_actions(actions, self.action_space.shape)
@@ -293,6 +297,16 @@ class TetheredHoverVectorEnv(VectorEnv):
                 raise
             raise ResetNeeded(str(error)) from None  # before the first reset
         return observations, rewards, terminations, truncations, {}
+
+    def close_extras(self, **kwargs) -> None:
+        """Frees the vehicles and their thread pool (``close()`` calls it once)."""
+        self._core = None
+
+    def _check_open(self) -> None:
+        if self.closed:
+            raise ClosedEnvironmentError(
+                f"{type(self).__name__} is closed: step() and reset() need a new environment"
+            )
 
 
 def register() -> None:

@@ -5,6 +5,8 @@ now does what a user expects; none crashes, hangs or gives a silent wrong answer
 import copy
 import math
 import pickle
+import re
+import warnings
 
 import numpy as np
 import pytest
@@ -250,3 +252,183 @@ def test_reset_mask_resets_only_the_masked_vehicles():
     refused(ValueError, r"at least one True", envs.reset, options={"reset_mask": np.zeros(3, bool)})
     fresh = tmav.gym.TetheredHoverVectorEnv(num_envs=3, threads=1)
     refused(tmav.ScenarioError, r"reset_mask\[1\]: is false for an environment that was never reset", fresh.reset, options={"reset_mask": mask})
+
+
+# Whole-number arguments: a float or a bool is refused naming the argument and the rule (not
+# PyO3's "'float' object cannot be interpreted as an integer", not True taken as 1).
+
+
+@pytest.mark.parametrize("threads", [2.0, 1.5, True, "2"])
+def test_run_many_refuses_threads_that_are_not_whole_numbers_naming_it(threads):
+    refused(TypeError, rf"threads must be at least 1 \(a whole number, or None for one per core\), got {re.escape(repr(threads))}$", tmav.run_many, [free_flight(external=False)], threads=threads)
+
+
+def test_run_many_takes_numpy_integers_as_threads():
+    scenario = free_flight(external=False)
+    assert tmav.run_many([scenario], threads=np.int64(1))[0].summary["steps"] == scenario.n_steps
+
+
+@pytest.mark.parametrize("count", [1.5, 2.0, False, "3"])
+def test_step_refuses_a_count_that_is_not_a_whole_number_naming_it(count):
+    simulation = tmav.Simulation(free_flight(), controller=hold)
+    refused(TypeError, r"count must be a whole number of steps, at least 0, got ", simulation.step, count)
+    assert simulation.steps_done == 0
+    simulation.step(np.int32(3))
+    simulation.step()
+    assert simulation.steps_done == 4
+
+
+def test_points_per_decade_is_a_whole_number_from_1_to_10000():
+    c = tmav.TetherMaterial.paper().coefficients(10.0)
+    rule = r"points_per_decade must be a whole number from 1 to 10,000, got "
+    refused(TypeError, rule + r"2\.0", c.tension_loop, 0.01, 2.0)
+    refused(TypeError, rule + "True", c.tension_loop, 0.01, points_per_decade=True)
+    refused(ValueError, rule + "0", c.tension_loop, 0.01, 0)
+    refused(ValueError, rule + "1000000000000", c.tension_loop, 0.01, 10**12)
+    assert len(c.tension_loop(0.01, 2).angular_frequency) < len(c.tension_loop(0.01).angular_frequency)
+
+
+@pytest.mark.parametrize("name", ["frame_skip", "max_episode_steps", "tilt_max_deg", "max_reel_speed", "tension_limit"])
+def test_a_bool_for_a_setting_is_a_type_error_naming_it(name):
+    refused(TypeError, rf"^{name} must be .*, got True$", tmav.gym.TetheredHoverEnv, **{name: True})
+    refused(TypeError, rf"^{name} must be .*, got False$", tmav.gym.TetheredHoverVectorEnv, num_envs=1, **{name: False})
+
+
+@pytest.mark.parametrize("name", ["num_envs", "threads"])
+def test_a_bool_for_num_envs_or_threads_is_a_type_error_naming_it(name):
+    refused(TypeError, rf"^{name} must be a whole number, got bool$", tmav.gym.TetheredHoverVectorEnv, **{"num_envs": 1, name: True})
+
+
+# The controller's reset()
+
+
+class ResetFails:
+    """Holds the vehicle, and fails in reset() once told to."""
+
+    def __init__(self):
+        self.fail = False
+
+    def command(self, observation, target):
+        return hold(observation, target)
+
+    def reset(self):
+        if self.fail:
+            raise KeyError("gains")
+
+
+def test_an_exception_in_the_controllers_reset_is_a_controller_error_with_it_as_cause():
+    controller = ResetFails()
+    simulation = tmav.Simulation(free_flight(), controller=controller)
+    simulation.step(5)
+    controller.fail = True
+    for finished in (False, True):  # reset of a running and of a finished simulation
+        if finished:
+            simulation.finish()
+        error = refused(tmav.ControllerError, r"^paper-free: the controller's reset\(\) failed: KeyError\('gains'\)$", simulation.reset)
+        assert isinstance(error, tmav.SimulationError) and isinstance(error.__cause__, KeyError)
+        assert error.time == 0.0
+    # Fixed, the next reset flies again from t = 0.
+    controller.fail = False
+    simulation.reset()
+    simulation.step(3)
+    assert simulation.steps_done == 3
+
+
+def test_ctrl_c_in_the_controllers_reset_passes_through_as_it_is():
+    class Interrupted(ResetFails):
+        def reset(self):
+            raise KeyboardInterrupt
+
+    simulation = tmav.Simulation(free_flight(), controller=Interrupted())
+    with pytest.raises(KeyboardInterrupt):
+        simulation.reset()
+
+
+def test_a_closed_vector_env_refuses_step_and_reset_and_closes_twice():
+    envs = tmav.gym.TetheredHoverVectorEnv(num_envs=2, threads=1)
+    envs.reset(seed=0)
+    envs.step(np.zeros((2, 3), np.float32))
+    envs.close()
+    assert envs.closed
+    envs.close()
+    pattern = r"^TetheredHoverVectorEnv is closed: step\(\) and reset\(\) need a new environment$"
+    refused(gymnasium.error.ClosedEnvironmentError, pattern, envs.step, np.zeros((2, 3), np.float32))
+    refused(gymnasium.error.ClosedEnvironmentError, pattern, envs.reset, seed=0)
+    # Through gymnasium.make_vec (its wrappers pass close on) the same.
+    made = gymnasium.make_vec(tmav.gym.ENV_ID, num_envs=2, vectorization_mode="vector_entry_point", threads=1)
+    made.reset(seed=0)
+    made.close()
+    refused(gymnasium.error.ClosedEnvironmentError, "is closed", made.step, np.zeros((2, 3), np.float32))
+
+
+# Complex numbers where the model takes real ones
+
+
+@pytest.mark.parametrize("elongation", [np.array([0.001 + 1e-3j]), [0.001j, 0.002], 1e-3j, np.complex128(1e-3)])
+def test_tension_refuses_complex_elongations_instead_of_dropping_the_imaginary_part(elongation):
+    c = tmav.TetherMaterial.paper().coefficients(10.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # not NumPy's ComplexWarning either
+        refused(TypeError, r"^elongation must be real numbers, got dtype complex128$", c.tension, elongation)
+
+
+def test_frequency_response_refuses_complex_frequencies():
+    """The float32 elongation is 0.001 to float32's precision, 6e-8 relative."""
+    c = tmav.TetherMaterial.paper().coefficients(10.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        refused(TypeError, r"^angular_frequency must be real numbers, got dtype complex128$", c.frequency_response, np.array([1.0 + 0j]))
+        # Real numbers of every NumPy kind still go in.
+        for w in ([1.0], np.array([1], np.int8), np.array([1.0], np.float32)):
+            assert c.frequency_response(w).tolist() == c.frequency_response([1.0]).tolist()
+        assert c.tension(np.float32(0.001)) == pytest.approx(c.kb * 0.001, rel=1e-7)
+        assert c.tension([0.001]).tolist() == [c.kb * 0.001]
+
+
+# Where a refused scenario's text came from
+
+
+@pytest.mark.parametrize(
+    "text, path, rule",
+    [
+        ("{not json", "", "line 1 column 2: key must be a string"),
+        ("", "", "line 1 column 0: EOF while parsing a value"),
+        ('{"name": 3}', "name", "invalid type: integer `3`, expected a string at line 1 column 10"),
+    ],
+)
+def test_from_json_names_the_json_text_and_a_syntax_errors_position(tmp_path, text, path, rule):
+    shown = f"{path}: {rule}" if path else rule
+    error = refused(tmav.ScenarioError, rf"^<json text>: {re.escape(shown)}$", tmav.Scenario.from_json, text)
+    assert (error.path, error.rule, error.errors) == (path, rule, [(path, rule)])
+    # A file's message is the same after its name.
+    file = tmp_path / "bad.json"
+    file.write_text(text)
+    error = refused(tmav.ScenarioError, rf"^{re.escape(str(file))}: {re.escape(shown)}$", tmav.Scenario.from_file, file)
+    assert (error.path, error.rule) == (path, rule)
+
+
+def test_a_syntax_error_inside_a_section_names_the_section():
+    error = refused(tmav.ScenarioError, r"^<json text>: vehicle: line 1 column 14: key must be a string$", tmav.Scenario.from_json, '{"vehicle": {x')
+    assert error.path == "vehicle"
+
+
+# Huge and tiny numbers in reprs and messages: with an exponent, not hundreds of digits
+
+
+def test_reprs_and_messages_write_huge_and_tiny_numbers_with_an_exponent():
+    design = tmav.design_gains(0.02, 1e300)
+    assert repr(design) == (
+        "GainDesign(overshoot=0.02, peak_time=1e300, damping_ratio=0.7797032674120722, "
+        "natural_frequency=5.017322831559519e-300, stiffness_gain=0, damping_gain=7.824046010856293e-300)"
+    )
+    material = tmav.TetherMaterial(10e-3, 1e200, 1e200, 1e200)
+    assert repr(material) == "TetherMaterial(diameter=0.01, parallel_modulus=1e200, series_modulus=1e200, viscosity=1e200)"
+    assert repr(tmav.TetherCoefficients(1e300, 1e-300, 5.0)) == "TetherCoefficients(ka=1e300, kb=1e-300, da=5)"
+    # Ordinary numbers read as before.
+    assert repr(tmav.TetherMaterial.paper()) == "TetherMaterial(diameter=0.01, parallel_modulus=194000000, series_modulus=543000000, viscosity=96000000)"
+    c = tmav.TetherMaterial.paper().coefficients(10.0)
+    refused(ValueError, r"^gain must be positive and finite, got -1e300$", c.tension_loop, -1e300)
+    refused(ValueError, r"^length must be positive and finite, got -1e300$", tmav.TetherMaterial.paper().coefficients, -1e300)
+    error = refused(tmav.ScenarioError, "tilt_max_deg", tmav.gym.TetheredHoverEnv, tilt_max_deg=1e300)
+    assert error.rule == "must lie strictly between 0 and 90 degrees, got 1e300"
+    assert repr(tmav.ThrustNormal(1e300, (0.0, 0.0, 1.0))).startswith("ThrustNormal(thrust=1e300, ")
