@@ -1,5 +1,6 @@
 """The records of a run: ``RunResult``."""
 
+import numbers
 from typing import Any, Dict, Optional
 
 import numpy as np
@@ -37,10 +38,16 @@ class RunResult:
         return len(self.columns["t"])
 
     def tether_nodes(self, sample: int) -> np.ndarray:
-        """The lumped tether's node positions at sample ``sample``, shape ``(nodes, 3)``."""
+        """The lumped tether's node positions at sample ``sample`` (a whole number; negative
+        counts from the end, as in a list), shape ``(nodes, 3)``."""
         if self.tether is None:
             raise ValueError("this run has no lumped-mass tether")
         times = np.unique(self.tether["t"])
+        # A bool would index NumPy's array as a mask, a float not at all.
+        if isinstance(sample, bool) or not isinstance(sample, numbers.Integral):
+            raise TypeError(f"sample must be a whole number, got {type(sample).__name__}")
+        if not -len(times) <= sample < len(times):
+            raise IndexError(f"sample must lie in [-{len(times)}, {len(times)}), got {sample}")
         rows = self.tether["t"] == times[sample]
         return np.column_stack([self.tether[k][rows] for k in ("x", "y", "z")])
 

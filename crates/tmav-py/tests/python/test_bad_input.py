@@ -432,3 +432,14 @@ def test_reprs_and_messages_write_huge_and_tiny_numbers_with_an_exponent():
     error = refused(tmav.ScenarioError, "tilt_max_deg", tmav.gym.TetheredHoverEnv, tilt_max_deg=1e300)
     assert error.rule == "must lie strictly between 0 and 90 degrees, got 1e300"
     assert repr(tmav.ThrustNormal(1e300, (0.0, 0.0, 1.0))).startswith("ThrustNormal(thrust=1e300, ")
+
+
+def test_tether_nodes_takes_a_whole_sample_index_and_names_it():
+    scenario = tmav.Scenario.from_file("fixtures/paper-tethered-lumped-octocopter.json").with_values({"simulation.duration": 0.1})
+    result = tmav.run(scenario)
+    samples = len(np.unique(result.tether["t"]))
+    assert np.array_equal(result.tether_nodes(-1), result.tether_nodes(samples - 1))
+    assert np.array_equal(result.tether_nodes(np.int64(0)), result.tether_nodes(0))
+    refused(TypeError, r"^sample must be a whole number, got bool$", result.tether_nodes, True)
+    refused(TypeError, r"^sample must be a whole number, got float$", result.tether_nodes, 1.0)
+    refused(IndexError, rf"^sample must lie in \[-{samples}, {samples}\), got {samples}$", result.tether_nodes, samples)
