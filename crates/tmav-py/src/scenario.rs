@@ -24,7 +24,8 @@ impl PyScenario {
     /// `<json text>`) when there is one.
     fn parse(py: Python<'_>, text: &str, source: Option<&str>) -> PyResult<Self> {
         Scenario::from_json(text).map(|scenario| Self { scenario }).map_err(|errors| {
-            let pairs: Vec<(String, String)> = errors.iter().map(located).collect();
+            let pairs: Vec<(String, String)> =
+                errors.iter().map(|e| located(e, source.is_some())).collect();
             let error = scenario_error(py, &pairs);
             let Some(source) = source else { return error };
             let value = error.value(py);
@@ -211,14 +212,18 @@ const JSON_TEXT: &str = "<json text>";
 /// A refusal's path and rule as a message shows them. A syntax error has no field path
 /// (serde's `?` stands for the key it could not read), and its position leads:
 /// `line 1 column 2: key must be a string` rather than `?: key must be a string at line 1
-/// column 2`.
-fn located(error: &tmav_scenario::ScenarioError) -> (String, String) {
+/// column 2`. Without `user_text` (a dict, written out as JSON here) positions point into text
+/// the user never saw, so they are left out: the field path says where.
+fn located(error: &tmav_scenario::ScenarioError, user_text: bool) -> (String, String) {
     let unread = error.path.strip_suffix('?');
     let path = unread.map_or(error.path.as_str(), |p| p.trim_end_matches('.'));
-    let position = error.rule.rfind(" at line ").filter(|_| unread.is_some() || path.is_empty());
+    let position = error.rule.rfind(" at line ");
     let rule = match position {
-        Some(at) => format!("{}: {}", &error.rule[at + 4..], &error.rule[..at]),
-        None => error.rule.clone(),
+        Some(at) if !user_text => error.rule[..at].to_owned(),
+        Some(at) if unread.is_some() || path.is_empty() => {
+            format!("{}: {}", &error.rule[at + 4..], &error.rule[..at])
+        }
+        _ => error.rule.clone(),
     };
     (path.to_owned(), rule)
 }

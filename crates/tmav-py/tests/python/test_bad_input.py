@@ -38,6 +38,23 @@ def test_from_dict_of_something_that_is_not_a_dict_names_the_argument():
             tmav.Scenario.from_dict(document)
 
 
+def test_from_dict_refusals_give_no_position_in_text_the_user_never_wrote():
+    """A dict is written out as JSON inside from_dict, so serde's "at line 1 column 476" would
+    point into that text; the field path says where, and the position is left out."""
+    document = tmav.Scenario.from_file("fixtures/paper-free.json").to_dict()
+    document["vehicle"]["mass"] = "heavy"
+    with pytest.raises(tmav.ScenarioError) as raised:
+        tmav.Scenario.from_dict(document)
+    assert str(raised.value) == 'vehicle.mass: invalid type: string "heavy", expected f64'
+    del document["vehicle"]["mass"]
+    with pytest.raises(tmav.ScenarioError, match=r"^vehicle: missing field `mass`$"):
+        tmav.Scenario.from_dict(document)
+    # The same text through from_json keeps its position, which is the user's own.
+    with pytest.raises(tmav.ScenarioError, match=r"^<json text>: vehicle: missing field `mass` at line 1 column \d+$"):
+        import json
+        tmav.Scenario.from_json(json.dumps(document))
+
+
 def test_with_values_refuses_a_bool_as_a_number():
     with pytest.raises(tmav.ScenarioError, match=r"vehicle.mass: must be set to a number, got True") as raised:
         free_flight().with_values({"vehicle.mass": True})
