@@ -33,8 +33,8 @@ use crate::lumped::{TetherForceHold, attachment, lumped_reading};
 use crate::power::{PowerConditions, PowerRecord, PowerState, Thrust, cut_scale};
 use crate::rotors::RotorState;
 
-/// Positions farther than this from the origin count as divergence, m; scenario files are
-/// refused beyond it too.
+/// Positions farther than this from the origin count as divergence, m, and so does a deployed
+/// tether longer than it; scenario files are refused beyond it too.
 pub const MAX_POSITION: f64 = 1e6;
 
 /// Speeds above this count as divergence, m/s (a tethered multirotor flies at tens of m/s;
@@ -732,6 +732,13 @@ fn check(config: &PlantConfig, t: f64, state: &PlantState) -> Result<(), RunErro
                 "tether.length",
                 state.tether.length,
                 "the deployed length must stay positive: the winch reeled in the whole tether",
+            );
+        }
+        if state.tether.length > MAX_POSITION {
+            return diverged(
+                "tether.length",
+                state.tether.length,
+                "longer than 1e6 m: the winch paid out without bound",
             );
         }
     }

@@ -101,6 +101,28 @@ fn a_user_controller_that_drives_the_winch_reproduces_the_paper_tethered_flight(
     }
 }
 
+/// A program that pays the tether out at 1e300 m/s (an ideal winch follows any finite command)
+/// is stopped at the next step's check, at `tether.length`, instead of flying on with a
+/// tether of 1e297 m.
+#[test]
+fn a_winch_paid_out_without_bound_stops_the_run() {
+    struct PaysOut(TetheredLaw);
+    impl Controller for PaysOut {
+        fn command(&mut self, observation: &Observation, target: &Target) -> Command {
+            let command = self.0.command(observation, target);
+            if observation.time >= 1.0 { command.with_reel_in_speed(-1e300) } else { command }
+        }
+        fn reset(&mut self) {}
+    }
+    let program = PaysOut(TetheredLaw(paper_free_law::paper_free_law()));
+    let error = fly(&external("paper-tethered", true), program).expect_err("stops");
+    let RunError::Diverged { time, state, .. } = &error else { panic!("{error}") };
+    assert_eq!(*state, "tether.length");
+    assert!((*time - 1.002).abs() < 1e-9, "t = {time}");
+    assert!(error.to_string().contains("longer than 1e6 m: the winch paid out without bound"));
+    assert!(error.to_string().contains("= 2e297"), "{error}");
+}
+
 /// A program's position law under the built-in inner loop: the stack hands the program's
 /// normal to the attitude loop, as it does the paper law's.
 #[test]
