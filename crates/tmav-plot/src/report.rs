@@ -60,7 +60,6 @@ fn optional(value: Option<f64>, digits: usize) -> String {
     value.map_or_else(|| "-".to_owned(), |v| format!("{v:.digits$}"))
 }
 
-/// The summary table's rows: label with unit, then how to show a run's value.
 /// A summary table row: its label with unit, and how to show a run's value.
 type SummaryRow = (&'static str, fn(&Summary) -> String);
 
@@ -69,6 +68,10 @@ fn summary_rows() -> Vec<SummaryRow> {
         ("RMS of E_RMS over the run [m]", |s| format!("{:.4}", s.rms_error)),
         ("RMS of E_RMS after the disturbance starts [m]", |s| {
             optional(s.rms_error_after_disturbance, 4)
+        }),
+        ("RMS of E_RMS in the hover windows [m]", |s| format!("{:.4}", s.rms_error_hover)),
+        ("RMS of E_RMS in the hover windows after the disturbance starts [m]", |s| {
+            optional(s.rms_error_hover_after_disturbance, 4)
         }),
         ("largest E_RMS [m]", |s| format!("{:.4}", s.max_error)),
         ("largest E_RMS after the disturbance starts [m]", |s| {
@@ -92,6 +95,44 @@ fn summary_rows() -> Vec<SummaryRow> {
         ("samples", |s| s.samples.to_string()),
         ("wall time of the simulation [ms]", |s| format!("{:.1}", s.wall_time_s * 1e3)),
     ]
+}
+
+/// A row of the rotor and power metrics: its label with unit, and a run's value (`None`
+/// for a run without rotors or power).
+type OptionalSummaryRow = (&'static str, fn(&Summary) -> Option<String>);
+
+/// The metrics only some runs have (rotors, a power section): a row is shown when at least
+/// one run of the page has its value, with `-` for the others.
+fn optional_summary_rows() -> Vec<OptionalSummaryRow> {
+    vec![
+        ("smallest rotor thrust [N]", |s| s.min_rotor_thrust.map(|v| format!("{v:.3}"))),
+        ("largest rotor thrust [N]", |s| s.max_rotor_thrust.map(|v| format!("{v:.3}"))),
+        ("time with a rotor saturated [s]", |s| s.rotor_saturation_time.map(|v| format!("{v:.3}"))),
+        ("RMS of the torque not allocated [N m]", |s| {
+            s.unallocated_torque_rms.map(|v| format!("{v:.4}"))
+        }),
+        ("largest power drawn [W]", |s| s.max_power.map(|v| format!("{v:.1}"))),
+        ("lowest vehicle voltage [V]", |s| s.min_vehicle_voltage.map(|v| format!("{v:.2}"))),
+        ("energy from the supply [J]", |s| s.energy.map(|v| format!("{v:.0}"))),
+        ("time power-limited [s]", |s| s.power_limited_time.map(|v| format!("{v:.3}"))),
+        ("time short of power [s]", |s| s.power_short_time.map(|v| format!("{v:.3}"))),
+        ("lowest battery energy [J]", |s| s.min_battery_energy.map(|v| format!("{v:.0}"))),
+    ]
+}
+
+/// The summary table's rows, every cell formatted: the rows every run has, then the rotor
+/// and power rows that at least one of `runs` has.
+fn summary_table(runs: &[ReportRun<'_>]) -> Vec<(&'static str, Vec<String>)> {
+    let always = summary_rows()
+        .into_iter()
+        .map(|(label, cell)| (label, runs.iter().map(|r| cell(r.summary)).collect()));
+    let some = optional_summary_rows().into_iter().filter_map(|(label, cell)| {
+        let cells: Vec<Option<String>> = runs.iter().map(|r| cell(r.summary)).collect();
+        cells.iter().any(Option::is_some).then(|| {
+            (label, cells.into_iter().map(|c| c.unwrap_or_else(|| "-".to_owned())).collect())
+        })
+    });
+    always.chain(some).collect()
 }
 
 fn header_row(html: &mut String, first: &str, runs: &[ReportRun<'_>]) {
@@ -204,10 +245,10 @@ pub fn report_html(title: &str, runs: &[ReportRun<'_>], comparison: Option<&Figu
     html.push_str("<section id=\"summary\">\n<h2>Summary</h2>\n<div class=\"scroll\"><table>\n");
     header_row(&mut html, "metric", runs);
     html.push_str("<tbody>\n");
-    for (label, cell) in summary_rows() {
+    for (label, cells) in summary_table(runs) {
         html.push_str(&format!("<tr><td>{}</td>", escape_html(label)));
-        for run in runs {
-            html.push_str(&format!("<td>{}</td>", escape_html(&cell(run.summary))));
+        for cell in cells {
+            html.push_str(&format!("<td>{}</td>", escape_html(&cell)));
         }
         html.push_str("</tr>\n");
     }

@@ -196,3 +196,36 @@ fn the_default_four_flight_report_stays_under_3_mb() {
         assert!(r.data_bytes() < 300_000, "{}: {} bytes of replay data", r.name, r.data_bytes());
     }
 }
+
+/// The summary table shows every metric of `summary.json` but the name: the hover-window
+/// RMS values of every run, and the rotor and power metrics in a row each when at least one
+/// run has them (`-` for a run without), so a rotor failure's saturation time is on the
+/// page, not only in the file. The cells are the summary's values, rounded as labelled.
+#[test]
+fn the_summary_table_shows_hover_rotor_and_power_metrics() {
+    let a = scenario(include_str!("../../../../fixtures/tension-step.json"), "a");
+    let b = scenario(include_str!("../../../../fixtures/height-step.json"), "b");
+    let plain = tmav_scenario::run(&a).unwrap_or_else(|e| panic!("{e}")).summary;
+    let mut rotors = tmav_scenario::run(&b).unwrap_or_else(|e| panic!("{e}")).summary;
+    rotors.min_rotor_thrust = Some(0.0);
+    rotors.max_rotor_thrust = Some(5.0);
+    rotors.rotor_saturation_time = Some(19.97);
+    rotors.unallocated_torque_rms = Some(30.5234);
+    let run = |scenario, summary| ReportRun { scenario, summary, figures: &[], replay: None };
+    let html = report_html("t", &[run(&a, &plain), run(&b, &rotors)], None);
+    let hover = format!(
+        "<tr><td>RMS of E_RMS in the hover windows [m]</td><td>{:.4}</td><td>{:.4}</td></tr>",
+        plain.rms_error_hover, rotors.rms_error_hover
+    );
+    assert!(html.contains(&hover), "no hover row {hover}");
+    assert!(
+        html.contains("<tr><td>time with a rotor saturated [s]</td><td>-</td><td>19.970</td></tr>")
+    );
+    assert!(html.contains(
+        "<tr><td>RMS of the torque not allocated [N m]</td><td>-</td><td>30.5234</td></tr>"
+    ));
+    // No run has power: no power row.
+    assert!(!html.contains("largest power drawn"));
+    let without_rotors = report_html("t", &[run(&a, &plain)], None);
+    assert!(!without_rotors.contains("rotor saturated"));
+}
