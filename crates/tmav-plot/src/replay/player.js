@@ -351,6 +351,13 @@
       trail.push(base);
       this.polyline(cam, trail, COLOURS.base, 1.5);
       this.marker(cam, base, "square", COLOURS.base, 7, "base");
+      // The winch rides on the base at an offset (a ship's winch 8 m up and 10 m aft): the
+      // offset as a thin line, so the tether's lower end does not float in the air.
+      const winch = this.vector(state, "k");
+      if (winch !== null && norm(sub(winch, base)) > 1e-9 * this.diagonal) {
+        this.line(cam, base, winch, COLOURS.base, 1.5, [3, 3]);
+        this.marker(cam, winch, "ring", COLOURS.base, 4, "winch");
+      }
     } else if (this.data.scene.anchor !== null) {
       this.marker(cam, this.data.scene.anchor, "square", COLOURS.anchor, 7, "anchor");
     }
