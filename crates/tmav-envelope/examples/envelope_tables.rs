@@ -77,7 +77,10 @@ fn best() {
                 }
             }
             let (h, d, side, limit) = best.expect("feasible somewhere");
-            row += &format!(" {h:.2} ({side} {d} m, {}) |", name(limit));
+            // In calm air, or straight above the winch, the wind's side does not matter.
+            let at =
+                if wind == 0.0 || d == 0.0 { format!("{d} m") } else { format!("{side} {d} m") };
+            row += &format!(" {h:.2} ({at}, {}) |", name(limit));
         }
         println!("{row}");
     }
