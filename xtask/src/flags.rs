@@ -52,8 +52,8 @@ pub(crate) const COMMANDS: &[CommandHelp] = &[
         about: "Run scenario files (default: the paper's four flights in fixtures/) and write
 DIR/<name>/{trajectory.csv,summary.json,scenario.json} and the run's plots
 (position.svg, path.svg, actuators.svg; tether.svg when tethered, tether-shape.svg
-with a lumped tether, power.svg with a power section); with several
-runs also DIR/error-rms.svg, E_RMS(t) of all of them. Prints a side-by-side table
+with a lumped tether, rotors.svg with rotors, power.svg with a power section); with
+several runs also DIR/error-rms.svg, E_RMS(t) of all of them. Prints a side-by-side table
 of the metrics. A run longer than a second shows a progress bar on a terminal.",
         flags: &[
             flag("--out", Some("DIR"), "the folder of the run folders (default: target/scenarios)"),

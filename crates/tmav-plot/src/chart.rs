@@ -24,7 +24,7 @@ use crate::figure::{DrawnLabel, DrawnMarker, Figure, PanelLayout, SeriesKind, Se
 use crate::style::{Marker, SeriesStyle};
 pub(crate) use clip::drawable;
 use clip::{ClipBox, Point, bounds, drawable_point, drawable_range, finite_pieces, padded};
-use labels::{Obstacles, place_label};
+use labels::{CHAR_WIDTH_EM, Obstacles, place_label};
 use markers::{draw_marker, marker_half_size};
 pub(crate) use markers::{marker_positions, thin};
 
@@ -46,6 +46,8 @@ const LEGEND_WIDTH: u32 = 270;
 /// Width of every figure, px: fits a laptop browser window at 100 % zoom.
 pub(crate) const FIGURE_WIDTH: u32 = 1000;
 const TITLE_HEIGHT: u32 = 40;
+/// Room left free either side of the title, px.
+const TITLE_MARGIN: u32 = 24;
 const MARGIN_TOP: u32 = 14;
 const MARGIN_RIGHT: u32 = 18;
 const MARGIN_LEFT: u32 = 8;
@@ -163,7 +165,7 @@ pub(crate) fn draw_figure(
     {
         let root = SVGBackend::with_string(&mut svg, (FIGURE_WIDTH, height)).into_drawing_area();
         root.fill(&WHITE)?;
-        let body = root.titled(title, (FONT, TITLE_SIZE))?;
+        let body = root.titled(title, (FONT, title_size(title)))?;
         let cells = body.split_evenly((rows, columns.max(1)));
         for (panel, cell) in panels.iter().zip(&cells) {
             layouts.push(draw_panel(cell, panel, columns == 1)?);
@@ -171,6 +173,16 @@ pub(crate) fn draw_figure(
         root.present()?;
     }
     Ok(Figure { file_name: file_name.to_owned(), title: title.to_owned(), svg, panels: layouts })
+}
+
+/// The title's font size: [`TITLE_SIZE`], or smaller for a long title (a long scenario
+/// name), so that it fits between the margins at the labels' generous width estimate;
+/// never below [`LEGEND_SIZE`].
+fn title_size(title: &str) -> f64 {
+    let room = f64::from(FIGURE_WIDTH - 2 * TITLE_MARGIN);
+    let characters = title.chars().count().max(1) as f64;
+    // plotters draws `size / 1.24` px text.
+    (1.24 * room / (CHAR_WIDTH_EM * characters)).clamp(LEGEND_SIZE, TITLE_SIZE)
 }
 
 /// The plot area of a one-column panel of `panel_height` px, `(width, height)` in px, as
@@ -388,6 +400,8 @@ impl PanelDrawing {
             kind,
             colour: style.svg_colour(),
             stroke_width: style.width,
+            marker: style.marker,
+            dash: style.dash,
             elements,
             x_data: bounds(axis_xs.map(|x| self.data_x(x))),
             y_data: ys,
@@ -629,6 +643,8 @@ impl PanelDrawing {
                 },
                 colour: line.style.svg_colour(),
                 stroke_width: line.style.width,
+                marker: line.style.marker,
+                dash: line.style.dash,
                 elements: drawn.len(),
                 x_data: bounds(drawn.iter().flatten().map(|p| self.data_x(p.0))),
                 y_data: bounds(drawn.iter().flatten().map(|p| p.1)),
@@ -714,6 +730,8 @@ impl PanelDrawing {
             kind: SeriesKind::Markers,
             colour: scatter.style.svg_colour(),
             stroke_width: scatter.style.width,
+            marker: Some(marker),
+            dash: None,
             elements: drawn.len(),
             x_data: bounds(data.iter().map(|p| self.data_x(p.0))),
             y_data: bounds(data.iter().map(|p| p.1)),

@@ -2,6 +2,8 @@
 
 use std::ops::Range;
 
+use crate::style::Marker;
+
 /// One plot: an SVG document and the layout of its panels.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Figure {
@@ -89,6 +91,11 @@ pub struct SeriesLayout {
     pub colour: String,
     /// Stroke width, px.
     pub stroke_width: u32,
+    /// The marker shape drawn along it or at its points, if any (a marker that would hide
+    /// another series' is drawn larger and hollow around it).
+    pub marker: Option<Marker>,
+    /// Its dash and gap lengths, px; `None` when solid.
+    pub dash: Option<(u32, u32)>,
     /// Pieces (lines, after clipping to the axes), points (markers), times (marks),
     /// intervals (shading), bars or boxes drawn.
     pub elements: usize,

@@ -644,10 +644,7 @@ pub fn rotor_figure(
     let panels: Vec<Panel> = std::iter::once(thrusts).chain(torques).collect();
     draw_figure(
         "rotors.svg",
-        &format!(
-            "{}: rotor thrusts against their limits, body torque produced and asked",
-            scenario.name()
-        ),
+        &format!("{}: rotor thrusts and body torques", scenario.name()),
         STACKED_PANEL_HEIGHT,
         1,
         &panels,

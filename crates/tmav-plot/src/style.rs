@@ -17,6 +17,10 @@ pub enum Marker {
     HollowCircle,
     /// Square outline.
     HollowSquare,
+    /// Filled diamond (a square on its corner).
+    Diamond,
+    /// Upright cross.
+    Plus,
 }
 
 impl Marker {
@@ -28,7 +32,7 @@ impl Marker {
         match self {
             Marker::Circle => Marker::HollowCircle,
             Marker::Square => Marker::HollowSquare,
-            Marker::Triangle => Marker::HollowCircle,
+            Marker::Triangle | Marker::Diamond => Marker::HollowCircle,
             other => other,
         }
     }
@@ -64,18 +68,28 @@ const RUN_COLOURS: [RGBColor; 6] = [
     RGBColor(0xD5, 0x5E, 0x00),
 ];
 
-const RUN_MARKERS: [Marker; 6] = [
+/// Eight shapes against six colours: up to eight series (an octocopter's rotors) each have
+/// their own shape, and two series of one hue have different shapes up to 24 series.
+const RUN_MARKERS: [Marker; 8] = [
     Marker::Circle,
     Marker::Triangle,
     Marker::Square,
     Marker::Cross,
     Marker::HollowCircle,
     Marker::HollowSquare,
+    Marker::Diamond,
+    Marker::Plus,
 ];
+
+/// The dash of a line past the first six runs, whose colours are the first six's darkened:
+/// solid, then long dashes, then short ones, so a line tells its hue's cycle at a glance.
+const CYCLE_DASHES: [Option<(u32, u32)>; 3] = [None, Some((12, 5)), Some((4, 4))];
 
 impl SeriesStyle {
     /// The style of the `index`-th of `count` runs on shared axes: its own colour and marker
-    /// shape; past six runs the colours repeat darkened, so every run's colour stays unique.
+    /// shape (eight shapes, six colours); past six runs the colours repeat darkened, so every
+    /// run's colour stays unique, and lines are dashed (long dashes for runs 7 to 12, short
+    /// ones from 13), so a run and the one six before it differ in more than a shade.
     #[must_use]
     pub fn run(index: usize, count: usize) -> Self {
         let base = RUN_COLOURS[index % RUN_COLOURS.len()];
@@ -95,7 +109,7 @@ impl SeriesStyle {
         Self {
             colour,
             width: 2,
-            dash: None,
+            dash: CYCLE_DASHES[cycle.min(CYCLE_DASHES.len() - 1)],
             marker: Some(RUN_MARKERS[index % RUN_MARKERS.len()]),
             marker_phase: index as f64 / count.max(1) as f64,
         }

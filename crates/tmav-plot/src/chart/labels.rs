@@ -23,9 +23,12 @@ pub(crate) struct Obstacles {
     pub(crate) labels: Vec<PixelBox>,
 }
 
+/// The widest a character is taken to be, em.
+pub(crate) const CHAR_WIDTH_EM: f64 = 0.62;
+
 /// The estimated box of `text` drawn at `font_px` with its top-left corner at `(x, y)`.
 pub(crate) fn text_box(text: &str, font_px: f64, (x, y): (i32, i32)) -> PixelBox {
-    let width = (text.chars().count() as f64 * 0.62 * font_px).ceil() as i32 + 2;
+    let width = (text.chars().count() as f64 * CHAR_WIDTH_EM * font_px).ceil() as i32 + 2;
     let height = (1.05 * font_px).ceil() as i32;
     [x - 1, y, x - 1 + width, y + height]
 }

@@ -11,6 +11,7 @@ use crate::style::{MARKER_SPACING, Marker};
 pub(crate) fn marker_half_size(marker: Marker) -> i32 {
     match marker {
         Marker::Triangle => 6,
+        Marker::Diamond | Marker::Plus => 5,
         _ => 4,
     }
 }
@@ -96,6 +97,15 @@ pub(crate) fn draw_marker(
         }
         Marker::Triangle => screen.draw(&TriangleMarker::new(at, s, colour.filled()))?,
         Marker::Cross => screen.draw(&Cross::new(at, s, colour.stroke_width(2)))?,
+        Marker::Diamond => screen.draw(&Polygon::new(
+            vec![(at.0, at.1 - s), (at.0 + s, at.1), (at.0, at.1 + s), (at.0 - s, at.1)],
+            colour.filled(),
+        ))?,
+        Marker::Plus => {
+            let stroke = colour.stroke_width(2);
+            screen.draw(&PathElement::new(vec![(at.0 - s, at.1), (at.0 + s, at.1)], stroke))?;
+            screen.draw(&PathElement::new(vec![(at.0, at.1 - s), (at.0, at.1 + s)], stroke))?;
+        }
     }
     Ok(())
 }

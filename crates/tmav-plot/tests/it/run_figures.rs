@@ -179,9 +179,39 @@ fn error_rms_comparison_holds_one_line_per_run() {
     }
 }
 
+/// The distance of two `#RRGGBB` colours in RGB space.
+fn colour_distance(a: &str, b: &str) -> f64 {
+    let channel = |c: &str, k: usize| {
+        f64::from(u8::from_str_radix(&c[1 + 2 * k..3 + 2 * k], 16).unwrap_or(0))
+    };
+    (0..3).map(|k| (channel(a, k) - channel(b, k)).powi(2)).sum::<f64>().sqrt()
+}
+
+/// Two series are told apart by their marker shape, their dash, or a colour at least 100
+/// apart in RGB (the six base colours' closest pair, orange and vermilion, is 67 apart and
+/// differs in shape; a colour and its darkened copy, 56 to 69 apart, must differ otherwise).
+fn assert_distinguishable(
+    context: &str,
+    series: &[(String, Option<tmav_plot::Marker>, Option<(u32, u32)>, String)],
+) {
+    for (i, a) in series.iter().enumerate() {
+        for b in &series[i + 1..] {
+            let same_look = a.1 == b.1 && a.2 == b.2;
+            assert!(
+                !same_look || colour_distance(&a.3, &b.3) >= 100.0,
+                "{context}: {} and {} differ only in a shade ({} vs {})",
+                a.0,
+                b.0,
+                a.3,
+                b.3
+            );
+        }
+    }
+}
+
 #[test]
 fn run_styles_differ_in_colour_and_marker() {
-    for count in [2, 6, 13] {
+    for count in [2, 6, 8, 9, 13, 18] {
         let styles: Vec<tmav_plot::SeriesStyle> =
             (0..count).map(|i| tmav_plot::SeriesStyle::run(i, count)).collect();
         for (i, a) in styles.iter().enumerate() {
@@ -189,14 +219,50 @@ fn run_styles_differ_in_colour_and_marker() {
                 assert_ne!(a.svg_colour(), b.svg_colour(), "{count} runs: colours repeat");
             }
         }
-        for window in styles.windows(6) {
+        for window in styles.windows(8) {
             let mut markers: Vec<String> =
                 window.iter().map(|s| format!("{:?}", s.marker)).collect();
             markers.sort();
             markers.dedup();
-            assert_eq!(markers.len(), 6, "any six neighbouring runs have six marker shapes");
+            assert_eq!(markers.len(), 8, "any eight neighbouring runs have eight marker shapes");
         }
+        let looks: Vec<_> = styles
+            .iter()
+            .enumerate()
+            .map(|(i, s)| (format!("run {}", i + 1), s.marker, s.dash, s.svg_colour()))
+            .collect();
+        assert_distinguishable(&format!("{count} runs"), &looks);
     }
+}
+
+/// `rotors.svg` of an octocopter (hover-tethered-octocopter-rotor-fail cut to 21 s, past its rotor failure at 20 s): eight
+/// rotor lines, every pair told apart in the drawn layout (rotors 7 and 8 once looked like
+/// 1 and 2: same shapes, a darker shade), and the title fits (checked by `check_figure`).
+#[test]
+fn the_eight_rotors_of_an_octocopter_are_told_apart() {
+    let scenario = shortened(
+        include_str!("../../../../fixtures/hover-tethered-octocopter-rotor-fail.json"),
+        21.0,
+    );
+    let output = flown(&scenario);
+    let mut csv = Vec::new();
+    tmav_scenario::write_trajectory_csv(&output.samples, &output.extra_columns, &mut csv)
+        .expect("in memory");
+    let csv = String::from_utf8(csv).expect("UTF-8");
+    let figure = tmav_plot::rotor_figure(&scenario, &csv).expect("draws").expect("rotors");
+    check_figure(&figure);
+    let rotors: Vec<_> = figure.panels[0]
+        .series
+        .iter()
+        .filter(|s| s.name.starts_with("rotor ") && s.name != "rotor limits")
+        .map(|s| (s.name.clone(), s.marker, s.dash, s.colour.clone()))
+        .collect();
+    assert_eq!(rotors.len(), 8, "{rotors:?}");
+    assert_distinguishable("rotors.svg", &rotors);
+    let mut shapes: Vec<String> = rotors.iter().map(|r| format!("{:?}", r.1)).collect();
+    shapes.sort();
+    shapes.dedup();
+    assert_eq!(shapes.len(), 8, "eight rotors, eight shapes");
 }
 
 #[test]

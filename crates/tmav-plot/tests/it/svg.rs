@@ -20,6 +20,8 @@ pub(crate) struct Parsed {
     /// Filled rects: fill colour and `[x0, y0, x1, y1]`.
     pub(crate) rects: Vec<(String, [i32; 4])>,
     pub(crate) texts: Vec<String>,
+    /// The font size of each of `texts`, px.
+    pub(crate) text_sizes: Vec<f64>,
 }
 
 fn number<T: std::str::FromStr>(node: roxmltree::Node<'_, '_>, name: &str) -> T {
@@ -70,11 +72,29 @@ pub(crate) fn parse(svg: &str) -> Parsed {
                     .rects
                     .push((node.attribute("fill").unwrap_or("").to_owned(), [x, y, x + w, y + h]));
             }
-            "text" => parsed.texts.push(node.text().unwrap_or("").trim().to_owned()),
+            "text" => {
+                parsed.texts.push(node.text().unwrap_or("").trim().to_owned());
+                parsed.text_sizes.push(number(node, "font-size"));
+            }
             _ => {}
         }
     }
     parsed
+}
+
+/// The title's width, estimated as the labels' are (0.62 em a character, generous for
+/// sans-serif fonts), leaves at least 10 px either side of the document.
+fn check_title_fits(figure: &Figure, parsed: &Parsed) {
+    let index = parsed.texts.iter().position(|t| *t == figure.title);
+    let index = index.unwrap_or_else(|| panic!("{}: no title text", figure.file_name));
+    let width = figure.title.chars().count() as f64 * 0.62 * parsed.text_sizes[index];
+    assert!(
+        width <= f64::from(parsed.width) - 20.0,
+        "{}: title {:?} about {width:.0} px wide in a {} px document",
+        figure.file_name,
+        figure.title,
+        parsed.width
+    );
 }
 
 fn inside(area: &[i32; 4], (x, y): (i32, i32)) -> bool {
@@ -104,10 +124,12 @@ fn polylines_in<'a>(
 ///   time, shading one filled rect per interval;
 /// - no polyline of a line's style pokes out of the plot area (so the axes contain what
 ///   was drawn, to the pixel);
-/// - the axis ranges contain each series' recorded data bounds.
+/// - the axis ranges contain each series' recorded data bounds;
+/// - the title fits in the document, with 10 px either side.
 pub(crate) fn check_figure(figure: &Figure) -> Parsed {
     let parsed = parse(&figure.svg);
     assert!(!figure.panels.is_empty(), "{}: no panel", figure.file_name);
+    check_title_fits(figure, &parsed);
     for panel in &figure.panels {
         let [x0, y0, x1, y1] = panel.plot_area;
         assert!(
