@@ -93,7 +93,10 @@ fn metric_table(
         .iter()
         .filter(|name| metrics.get(name.as_str()).is_some())
         .map(|name| {
-            let mut row = vec![name.clone()];
+            // With the unit the run report's summary table gives it.
+            let label = tmav_plot::metric_unit(name)
+                .map_or_else(|| name.clone(), |unit| format!("{name} [{unit}]"));
+            let mut row = vec![label];
             row.extend(fields.iter().map(|field| cell(&metrics[name.as_str()][field.as_str()])));
             row
         })

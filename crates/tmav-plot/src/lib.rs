@@ -60,7 +60,7 @@ pub use error::PlotError;
 pub use figure::{DrawnLabel, DrawnMarker, Figure, PanelLayout, SeriesKind, SeriesLayout};
 pub use power_plot::power_figure;
 pub use replay::{NODE_BUDGET, Replay, ReplayScene, VALUE_BUDGET, replay, replay_page};
-pub use report::{ReportRun, escape_html, report_html};
+pub use report::{ReportRun, escape_html, metric_unit, report_html};
 pub use run_plots::{error_rms_figure, rotor_figure, run_figures};
 pub use style::{Marker, SeriesStyle};
 pub use sweep_plots::{AxisSampling, SweepAxis, SweepRuns, parse_runs_csv, sweep_figures};

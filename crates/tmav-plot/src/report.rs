@@ -49,6 +49,7 @@ th, td { border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: right; vertic
 th:first-child, td:first-child, .text { text-align: left; }
 thead th { background: #eee; }
 td { font-variant-numeric: tabular-nums; }
+td + td { white-space: nowrap; }
 tr.differs td { font-weight: bold; background: #f4f4f4; }
 figure.plot { margin: 1em 0; }
 figure.plot svg { display: block; max-width: 100%; height: auto; border: 1px solid #ddd; }
@@ -60,64 +61,119 @@ fn optional(value: Option<f64>, digits: usize) -> String {
     value.map_or_else(|| "-".to_owned(), |v| format!("{v:.digits$}"))
 }
 
-/// A summary table row: its label with unit, and how to show a run's value.
-type SummaryRow = (&'static str, fn(&Summary) -> String);
+/// A summary table row: the `summary.json` fields it shows, its label with unit, and how
+/// to show a run's value.
+type SummaryRow = (&'static [&'static str], &'static str, fn(&Summary) -> String);
 
 fn summary_rows() -> Vec<SummaryRow> {
     vec![
-        ("RMS of E_RMS over the run [m]", |s| format!("{:.4}", s.rms_error)),
-        ("RMS of E_RMS after the disturbance starts [m]", |s| {
+        (&["rms_error"], "RMS of E_RMS over the run [m]", |s| format!("{:.4}", s.rms_error)),
+        (&["rms_error_after_disturbance"], "RMS of E_RMS after the disturbance starts [m]", |s| {
             optional(s.rms_error_after_disturbance, 4)
         }),
-        ("RMS of E_RMS in the hover windows [m]", |s| format!("{:.4}", s.rms_error_hover)),
-        ("RMS of E_RMS in the hover windows after the disturbance starts [m]", |s| {
-            optional(s.rms_error_hover_after_disturbance, 4)
+        (&["rms_error_hover"], "RMS of E_RMS in the hover windows [m]", |s| {
+            format!("{:.4}", s.rms_error_hover)
         }),
-        ("largest E_RMS [m]", |s| format!("{:.4}", s.max_error)),
-        ("largest E_RMS after the disturbance starts [m]", |s| {
+        (
+            &["rms_error_hover_after_disturbance"],
+            "RMS of E_RMS in the hover windows after the disturbance starts [m]",
+            |s| optional(s.rms_error_hover_after_disturbance, 4),
+        ),
+        (&["max_error"], "largest E_RMS [m]", |s| format!("{:.4}", s.max_error)),
+        (&["max_error_after_disturbance"], "largest E_RMS after the disturbance starts [m]", |s| {
             optional(s.max_error_after_disturbance, 4)
         }),
-        ("final E_RMS [m]", |s| format!("{:.4}", s.final_error)),
-        ("thrust range [N]", |s| format!("{:.2} .. {:.2}", s.min_thrust, s.max_thrust)),
-        ("largest tilt [deg]", |s| format!("{:.2}", s.max_tilt_deg)),
-        ("largest commanded tilt [deg]", |s| format!("{:.2}", s.max_commanded_tilt_deg)),
-        ("tension range [N]", |s| format!("{:.2} .. {:.2}", s.min_tension, s.max_tension)),
-        ("smallest tension after first taut [N]", |s| optional(s.min_tension_after_taut, 2)),
-        ("first taut at [s]", |s| optional(s.first_taut_time, 3)),
-        ("slack time [s]", |s| format!("{:.3}", s.slack_time)),
-        ("slack time after first taut [s]", |s| format!("{:.3}", s.slack_time_after_taut)),
-        ("deployed length range [m]", |s| {
+        (&["final_error"], "final E_RMS [m]", |s| format!("{:.4}", s.final_error)),
+        (&["min_thrust", "max_thrust"], "thrust range [N]", |s| {
+            format!("{:.2} .. {:.2}", s.min_thrust, s.max_thrust)
+        }),
+        (&["max_tilt_deg"], "largest tilt [deg]", |s| format!("{:.2}", s.max_tilt_deg)),
+        (&["max_commanded_tilt_deg"], "largest commanded tilt [deg]", |s| {
+            format!("{:.2}", s.max_commanded_tilt_deg)
+        }),
+        (&["min_tension", "max_tension"], "tension range [N]", |s| {
+            format!("{:.2} .. {:.2}", s.min_tension, s.max_tension)
+        }),
+        (&["min_tension_after_taut"], "smallest tension after first taut [N]", |s| {
+            optional(s.min_tension_after_taut, 2)
+        }),
+        (&["first_taut_time"], "first taut at [s]", |s| optional(s.first_taut_time, 3)),
+        (&["slack_time"], "slack time [s]", |s| format!("{:.3}", s.slack_time)),
+        (&["slack_time_after_taut"], "slack time after first taut [s]", |s| {
+            format!("{:.3}", s.slack_time_after_taut)
+        }),
+        (&["min_tether_length", "max_tether_length"], "deployed length range [m]", |s| {
             format!("{:.3} .. {:.3}", s.min_tether_length, s.max_tether_length)
         }),
-        ("step dt [s]", |s| format!("{}", s.dt)),
-        ("simulated time [s]", |s| format!("{}", s.duration)),
-        ("steps", |s| s.steps.to_string()),
-        ("samples", |s| s.samples.to_string()),
-        ("wall time of the simulation [ms]", |s| format!("{:.1}", s.wall_time_s * 1e3)),
+        (&["dt"], "step dt [s]", |s| format!("{}", s.dt)),
+        (&["duration"], "simulated time [s]", |s| format!("{}", s.duration)),
+        (&["steps"], "steps", |s| s.steps.to_string()),
+        (&["samples"], "samples", |s| s.samples.to_string()),
+        (&["wall_time_s"], "wall time of the simulation [ms]", |s| {
+            format!("{:.1}", s.wall_time_s * 1e3)
+        }),
     ]
 }
 
 /// A row of the rotor and power metrics: its label with unit, and a run's value (`None`
 /// for a run without rotors or power).
-type OptionalSummaryRow = (&'static str, fn(&Summary) -> Option<String>);
+type OptionalSummaryRow = (&'static [&'static str], &'static str, fn(&Summary) -> Option<String>);
 
 /// The metrics only some runs have (rotors, a power section): a row is shown when at least
 /// one run of the page has its value, with `-` for the others.
 fn optional_summary_rows() -> Vec<OptionalSummaryRow> {
     vec![
-        ("smallest rotor thrust [N]", |s| s.min_rotor_thrust.map(|v| format!("{v:.3}"))),
-        ("largest rotor thrust [N]", |s| s.max_rotor_thrust.map(|v| format!("{v:.3}"))),
-        ("time with a rotor saturated [s]", |s| s.rotor_saturation_time.map(|v| format!("{v:.3}"))),
-        ("RMS of the torque not allocated [N m]", |s| {
+        (&["min_rotor_thrust"], "smallest rotor thrust [N]", |s| {
+            s.min_rotor_thrust.map(|v| format!("{v:.3}"))
+        }),
+        (&["max_rotor_thrust"], "largest rotor thrust [N]", |s| {
+            s.max_rotor_thrust.map(|v| format!("{v:.3}"))
+        }),
+        (&["rotor_saturation_time"], "time with a rotor saturated [s]", |s| {
+            s.rotor_saturation_time.map(|v| format!("{v:.3}"))
+        }),
+        (&["unallocated_torque_rms"], "RMS of the torque not allocated [N m]", |s| {
             s.unallocated_torque_rms.map(|v| format!("{v:.4}"))
         }),
-        ("largest power drawn [W]", |s| s.max_power.map(|v| format!("{v:.1}"))),
-        ("lowest vehicle voltage [V]", |s| s.min_vehicle_voltage.map(|v| format!("{v:.2}"))),
-        ("energy from the supply [J]", |s| s.energy.map(|v| format!("{v:.0}"))),
-        ("time power-limited [s]", |s| s.power_limited_time.map(|v| format!("{v:.3}"))),
-        ("time short of power [s]", |s| s.power_short_time.map(|v| format!("{v:.3}"))),
-        ("lowest battery energy [J]", |s| s.min_battery_energy.map(|v| format!("{v:.0}"))),
+        (&["max_power"], "largest power drawn [W]", |s| s.max_power.map(|v| format!("{v:.1}"))),
+        (&["min_vehicle_voltage"], "lowest vehicle voltage [V]", |s| {
+            s.min_vehicle_voltage.map(|v| format!("{v:.2}"))
+        }),
+        (&["energy"], "energy from the supply [J]", |s| s.energy.map(|v| format!("{v:.0}"))),
+        (&["power_limited_time"], "time power-limited [s]", |s| {
+            s.power_limited_time.map(|v| format!("{v:.3}"))
+        }),
+        (&["power_short_time"], "time short of power [s]", |s| {
+            s.power_short_time.map(|v| format!("{v:.3}"))
+        }),
+        (&["min_battery_energy"], "lowest battery energy [J]", |s| {
+            s.min_battery_energy.map(|v| format!("{v:.0}"))
+        }),
     ]
+}
+
+/// The unit of the `summary.json` metric `field` as the run report's summary table gives
+/// it (`rms_error` is in `m`, `max_tilt_deg` in `deg`); `None` for a field the table does
+/// not show or shows without unit (`steps`). The wall time, shown in ms, is stored in s.
+///
+/// ```
+/// assert_eq!(tmav_plot::metric_unit("rms_error_hover"), Some("m"));
+/// assert_eq!(tmav_plot::metric_unit("max_tension"), Some("N"));
+/// assert_eq!(tmav_plot::metric_unit("steps"), None);
+/// ```
+#[must_use]
+pub fn metric_unit(field: &str) -> Option<&'static str> {
+    if field == "wall_time_s" {
+        return Some("s");
+    }
+    let label = summary_rows()
+        .into_iter()
+        .map(|(fields, label, _)| (fields, label))
+        .chain(optional_summary_rows().into_iter().map(|(fields, label, _)| (fields, label)))
+        .find(|(fields, _)| fields.contains(&field))?
+        .1;
+    let unit = label.strip_suffix(']')?;
+    unit.rfind('[').map(|open| &unit[open + 1..])
 }
 
 /// The summary table's rows, every cell formatted: the rows every run has, then the rotor
@@ -125,8 +181,8 @@ fn optional_summary_rows() -> Vec<OptionalSummaryRow> {
 fn summary_table(runs: &[ReportRun<'_>]) -> Vec<(&'static str, Vec<String>)> {
     let always = summary_rows()
         .into_iter()
-        .map(|(label, cell)| (label, runs.iter().map(|r| cell(r.summary)).collect()));
-    let some = optional_summary_rows().into_iter().filter_map(|(label, cell)| {
+        .map(|(_, label, cell)| (label, runs.iter().map(|r| cell(r.summary)).collect()));
+    let some = optional_summary_rows().into_iter().filter_map(|(_, label, cell)| {
         let cells: Vec<Option<String>> = runs.iter().map(|r| cell(r.summary)).collect();
         cells.iter().any(Option::is_some).then(|| {
             (label, cells.into_iter().map(|c| c.unwrap_or_else(|| "-".to_owned())).collect())

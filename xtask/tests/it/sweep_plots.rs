@@ -71,9 +71,12 @@ fn report_of_a_sweep_folder_has_the_sweep_file_aggregates_plots_and_saved_runs()
     );
     assert!(html.contains("<h3>all runs (6 runs, 6 ok, 0 diverged)</h3>"), "{html}");
     assert!(html.contains("<thead><tr><th>metric</th><th>count</th><th>mean</th><th>std</th><th>min</th><th>p50</th><th>max</th></tr></thead>"));
-    let rms = html.find("<tr><td>rms_error</td>").unwrap_or(usize::MAX);
-    let tension = html.find("<tr><td>max_tension</td>").unwrap_or(0);
+    // Metric names with the run report's units; numbers kept on one line.
+    let rms = html.find("<tr><td>rms_error [m]</td>").unwrap_or(usize::MAX);
+    let tension = html.find("<tr><td>max_tension [N]</td>").unwrap_or(0);
     assert!(rms < tension, "metrics in runs.csv order");
+    assert!(html.contains("<tr><td>max_tilt_deg [deg]</td>"), "{html}");
+    assert!(html.contains("td + td { white-space: nowrap; }"));
     for id in
         ["plot-histograms", "plot-metrics-vs-disturbance-phase_deg", "plot-metrics-vs-vehicle-mass"]
     {
