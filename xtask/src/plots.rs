@@ -206,7 +206,8 @@ pub(crate) fn read_run_folder(folder: &Path) -> Result<RunRecord, String> {
         &csv_text,
         tether_shapes.as_deref(),
     )
-    .map_err(|e| format!("{}: {e}", csv_path.display()))?;
+    .map_err(|e| format!("{}: {e}", csv_path.display()))?
+    .with_run_peak_tension(summary.max_tension);
     let column_figures = column_figures_of(&scenario, &csv_text)?;
     Ok(RunRecord {
         scenario,

@@ -127,7 +127,10 @@ fn run_all(
                     let csv = files.iter().find(|(name, _)| name == "trajectory.csv");
                     let text =
                         csv.and_then(|(_, bytes)| std::str::from_utf8(bytes).ok()).unwrap_or("");
-                    Some(plots::replay_of(&scenario, text, tether_shapes.as_deref())?)
+                    Some(
+                        plots::replay_of(&scenario, text, tether_shapes.as_deref())?
+                            .with_run_peak_tension(output.summary.max_tension),
+                    )
                 } else {
                     None
                 };

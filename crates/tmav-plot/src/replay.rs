@@ -126,6 +126,13 @@ pub struct Replay {
     pub rotors: usize,
     /// First and last time, s.
     pub time_span: (f64, f64),
+    /// The top of the tension colour scale, N: the largest tension of the file's rows and
+    /// of the tether snapshots (0 without a tether).
+    pub tension_scale: f64,
+    /// The run's largest tension over every step (`summary.json`'s `max_tension`), N, when
+    /// the caller has it ([`Replay::with_run_peak_tension`]): the page says it beside the
+    /// scale, which only sees the recorded rows.
+    pub run_peak_tension: Option<f64>,
     /// The data as a JavaScript object literal.
     data: String,
 }
@@ -135,6 +142,13 @@ impl Replay {
     #[must_use]
     pub fn data_bytes(&self) -> usize {
         self.data.len()
+    }
+
+    /// The same replay, its page naming `peak` (N, the run's largest tension over every
+    /// step, as `summary.json`'s `max_tension` counts it) beside its tension colour scale.
+    #[must_use]
+    pub fn with_run_peak_tension(self, peak: f64) -> Self {
+        Self { run_peak_tension: Some(peak), ..self }
     }
 
     /// The element id of its section: `replay-<name>`.
@@ -388,6 +402,8 @@ pub fn replay(
         tether_stride,
         rotors: columns.rotor_count(),
         time_span: (times[0], times[times.len() - 1]),
+        tension_scale: scales.tension,
+        run_peak_tension: None,
         data,
     })
 }

@@ -1,8 +1,8 @@
 //! The 3-D replay in a real browser (headless Chromium, as `report_in_browser`): the canvas
 //! draws, its first and last frames differ, two runs differ, the slider moves the frame,
 //! a frame is a pure function of the slider's time (the same with JavaScript's clock
-//! frozen), playing advances the time, nothing is logged as an error, and the decoded data
-//! matches `trajectory.csv`.
+//! frozen), playing advances the time at the speed chosen, nothing is logged as an error,
+//! and the decoded data matches `trajectory.csv`.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -66,6 +66,26 @@ window.addEventListener('load', () => {
     }
   }
   const p = tmavReplay.players[0];
+  // The playback clock, step by step: animation-frame stamps 100 ms apart, then 2 s apart
+  // (a hidden tab), at three speeds; no frame is requested meanwhile.
+  const requestFrame = window.requestAnimationFrame;
+  window.requestAnimationFrame = () => 0;
+  for (const speed of ['0.25', '1', '5']) {
+    p.speedSelect.value = speed;
+    p.speedSelect.dispatchEvent(new Event('change'));
+    p.setTime(p.times[0]);
+    p.playing = true;
+    p.lastStamp = null;
+    p.tick(1000);
+    const first = p.time;
+    p.tick(1100);
+    const second = p.time;
+    p.tick(3100);
+    rows.push(['speed', speed, second - first, p.time - second, first - p.times[0]].join(' '));
+    p.playing = false;
+  }
+  window.requestAnimationFrame = requestFrame;
+  p.speedSelect.value = '1';
   p.setTime(p.times[0]);
   p.button.click();
   setTimeout(() => {
@@ -89,6 +109,9 @@ struct Found {
     /// Per player id: `[t, x, y, z, step x, step y, step z, body x (3), body z (3)]`.
     samples: BTreeMap<String, Vec<[f64; 13]>>,
     played: f64,
+    /// Per speed: the time advanced by a 100 ms step, by a 2 s step, and by the first
+    /// stamp (which only starts the clock).
+    speeds: Vec<(f64, [f64; 3])>,
     errors: String,
 }
 
@@ -111,6 +134,10 @@ fn measured(dom: &str) -> Found {
                 found.samples.entry(fields[1].to_owned()).or_default().push(values);
             }
             "played" => found.played = fields[1].parse().unwrap_or(f64::NAN),
+            "speed" => {
+                let number = |k: usize| fields[k].parse().unwrap_or(f64::NAN);
+                found.speeds.push((number(1), [number(2), number(3), number(4)]));
+            }
             "errors" => found.errors = fields[1..].join(" "),
             _ => {}
         }
@@ -267,6 +294,16 @@ fn replay_draws_moves_and_is_a_pure_function_of_time_in_headless_chromium() {
     assert!(running.played > 0.0, "playing did not advance the time");
     assert_eq!(frozen.played, 0.0, "with the clock frozen the time cannot advance");
     assert_decoded_as_recorded(&running, &out, &runs);
+    // The speed control: a step of the animation frames' stamps advances the replay by the
+    // elapsed time times the speed (a hidden tab's 2 s gap by at most 0.25 s times it), the
+    // first stamp only starts the clock; to 1e-9 s, the rounding of times near 1 s.
+    let speeds: Vec<f64> = running.speeds.iter().map(|(s, _)| *s).collect();
+    assert_eq!(speeds, [0.25, 1.0, 5.0], "{:?}", running.speeds);
+    for (speed, [short, long, start]) in &running.speeds {
+        assert!((short - 0.1 * speed).abs() < 1e-9, "{speed}x: 100 ms advanced {short} s");
+        assert!((long - 0.25 * speed).abs() < 1e-9, "{speed}x: a 2 s gap advanced {long} s");
+        assert_eq!(*start, 0.0, "{speed}x: the first stamp moved the time");
+    }
 
     // Columns that later issues add (rotors, issue 13; a moving base, issue 15), appended to
     // a copy of a run: the replay draws them, without errors, and so differs from the run.

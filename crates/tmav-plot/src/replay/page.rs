@@ -53,12 +53,29 @@ pub(crate) fn replay_section(replay: &Replay) -> String {
     } else {
         String::new()
     };
+    let tension = tension_note(replay);
     format!(
-        "<section class=\"replay\" id=\"{id}\">\n<h3>Replay: {name}</h3>\n<canvas class=\"replay-canvas\" width=\"960\" height=\"540\" tabindex=\"0\" aria-label=\"3-D replay of {name}\"></canvas>\n<div class=\"replay-controls\"><button type=\"button\" class=\"replay-play\">Play</button><input type=\"range\" class=\"replay-time\" min=\"{start}\" max=\"{end}\" step=\"any\" value=\"{start}\" aria-label=\"time [s]\"><output class=\"replay-clock\">t = {start} s</output><label>speed <select class=\"replay-speed\">{speeds}</select></label><button type=\"button\" class=\"replay-reset\">Reset view</button></div>\n<p class=\"replay-note\">Drag to orbit, wheel to zoom, double-click to reset the view. The vehicle is drawn enlarged, with its body axes x (red), y (green), z (blue); the tether is coloured by tension (scale at the bottom right; grey dashes: slack); arrows: disturbance force (wine) and wind (sky blue). Data: {frames} of {samples} samples (one in {stride}).{tether}{rotors}</p>\n</section>\n",
+        "<section class=\"replay\" id=\"{id}\">\n<h3>Replay: {name}</h3>\n<canvas class=\"replay-canvas\" width=\"960\" height=\"540\" tabindex=\"0\" aria-label=\"3-D replay of {name}\"></canvas>\n<div class=\"replay-controls\"><button type=\"button\" class=\"replay-play\">Play</button><input type=\"range\" class=\"replay-time\" min=\"{start}\" max=\"{end}\" step=\"any\" value=\"{start}\" aria-label=\"time [s]\"><output class=\"replay-clock\">t = {start} s</output><label>speed <select class=\"replay-speed\">{speeds}</select></label><label><input type=\"checkbox\" class=\"replay-follow\"> follow the vehicle</label><button type=\"button\" class=\"replay-reset\">Reset view</button></div>\n<p class=\"replay-note\">Drag to orbit, wheel to zoom, double-click to reset the view. The vehicle is drawn enlarged (5 % of the scene, at most a tenth of its distance to the winch), with its body axes x (red), y (green), z (blue); the tether is coloured by tension (scale at the bottom right; grey dashes: slack); arrows: disturbance force (wine) and wind (sky blue). Data: {frames} of {samples} samples (one in {stride}).{tether}{rotors}{tension}</p>\n</section>\n",
         name = escape_html(&replay.name),
         frames = replay.frames,
         samples = replay.samples,
         stride = replay.sample_stride,
+    )
+}
+
+/// What the tension colour scale spans, and the run's peak when known: the scale sees only
+/// the recorded rows and snapshots, `summary.json` every step, so the two may differ.
+fn tension_note(replay: &Replay) -> String {
+    if !(replay.tension_scale > 0.0) {
+        return String::new();
+    }
+    let peak = replay.run_peak_tension.filter(|p| p.is_finite()).map_or_else(String::new, |p| {
+        format!("; the run's peak over every step (<code>summary.json</code>'s <code>max_tension</code>): {p:.1} N")
+    });
+    let snapshots = if replay.tether_frames > 0 { " and the tether snapshots" } else { "" };
+    format!(
+        " Tension colour: 0 to {:.1} N, the largest tension in <code>trajectory.csv</code>'s {} rows{snapshots}{peak}.",
+        replay.tension_scale, replay.samples
     )
 }
 

@@ -120,7 +120,12 @@
     const lo = s.lo, hi = s.hi;
     this.diagonal = Math.max(1, norm(sub(hi, lo)));
     this.centre = scale(add(lo, hi), 0.5);
-    this.arm = Math.max(0.15, 0.05 * this.diagonal);
+    // The vehicle is drawn enlarged (5 % of the scene's diagonal, at least 0.15 m), but never
+    // larger than a tenth of its typical distance to the tether's lower end, so that on a
+    // long moving-base run (a 560 m truck path, a 16 m tether) it does not hide its tether.
+    this.reach = this.tetherReach();
+    const cap = this.reach === null ? Infinity : 0.1 * this.reach;
+    this.arm = Math.max(0.15, Math.min(0.05 * this.diagonal, cap));
     this.ground = s.ground === null ? Math.min(0, lo[2]) : s.ground;
     this.tensionReference = s.setpoint !== null && s.setpoint > 0 ? s.setpoint : Math.max(s.tensionMax / 20, 1e-9);
     this.rotorOffsets = this.rotorLayout();
@@ -128,10 +133,36 @@
     this.playing = false;
     this.lastStamp = null;
     this.draws = 0;
+    this.followBox = root.querySelector(".replay-follow");
+    // Following the vehicle is on from the start when the scene is so much larger than the
+    // tether that the whole scene shows the vehicle and its tether as a few pixels.
+    if (this.followBox !== null) this.followBox.checked = this.reach !== null && this.diagonal > 8 * this.reach;
     this.resetView();
     this.bind();
     this.draw();
   }
+
+  // The median distance from the vehicle to the tether's lower end over the frames; null
+  // without a tether (or without a finite distance).
+  Player.prototype.tetherReach = function () {
+    const anchor = this.data.scene.anchor;
+    if (anchor === null && !("bx" in this.ch)) return null;
+    const distances = [];
+    for (let i = 0; i < this.times.length; i++) {
+      const at = (p) => [this.ch[p + "x"][i], this.ch[p + "y"][i], this.ch[p + "z"][i]];
+      const lower = "kx" in this.ch ? at("k") : "bx" in this.ch ? at("b") : anchor;
+      const d = norm(sub([this.ch.x[i], this.ch.y[i], this.ch.z[i]], lower));
+      if (Number.isFinite(d)) distances.push(d);
+    }
+    if (distances.length === 0) return null;
+    distances.sort((a, b) => a - b);
+    const median = distances[distances.length >> 1];
+    return median > 0 ? median : null;
+  };
+
+  Player.prototype.following = function () {
+    return this.followBox !== null && this.followBox.checked;
+  };
 
   Player.prototype.rotorLayout = function () {
     const n = this.data.rotors, given = this.data.rotorPositions;
@@ -147,8 +178,10 @@
     return offsets;
   };
 
+  // Following, the camera looks at the vehicle from four times its distance to the winch.
   Player.prototype.resetView = function () {
-    this.view = { azimuth: -2.2, elevation: 0.45, distance: 1.3 * this.diagonal, target: this.centre.slice() };
+    const distance = this.following() ? 4 * this.reach : 1.3 * this.diagonal;
+    this.view = { azimuth: -2.2, elevation: 0.45, distance: distance, target: this.centre.slice() };
   };
 
   // The recorded state at time `t`: every channel, linear between frames; the quaternion
@@ -181,13 +214,18 @@
   // ---- projection -----------------------------------------------------------------------
   Player.prototype.camera = function () {
     const v = this.view, w = this.canvas.width, h = this.canvas.height;
+    let target = v.target;
+    if (this.following()) {
+      const state = this.sample(this.time);
+      if (finite([state.x, state.y, state.z])) target = [state.x, state.y, state.z];
+    }
     const ce = Math.cos(v.elevation), se = Math.sin(v.elevation);
     const ca = Math.cos(v.azimuth), sa = Math.sin(v.azimuth);
     const back = [ce * ca, ce * sa, se];
     const forward = scale(back, -1);
     const right = [-sa, ca, 0];
     return {
-      eye: add(v.target, scale(back, v.distance)), forward: forward, right: right, up: cross(right, forward),
+      eye: add(target, scale(back, v.distance)), forward: forward, right: right, up: cross(right, forward),
       focal: (0.5 * h) / Math.tan(0.5 * FOV), cx: 0.5 * w, cy: 0.5 * h, near: 1e-3 * v.distance,
     };
   };
@@ -475,7 +513,9 @@
   Player.prototype.drawArrows = function (cam, state) {
     const s = this.data.scene, centre = [state.x, state.y, state.z];
     if (!finite(centre)) return;
-    const length = 0.2 * this.diagonal;
+    // A fifth of the scene, but at most half the tether's reach (a 112 m arrow would fill a
+    // view that follows a truck on a 16 m tether).
+    const length = Math.min(0.2 * this.diagonal, this.reach === null ? Infinity : 0.5 * this.reach);
     // Arrows shorter than 1 % of the run's largest are not drawn (a zero force decoded
     // from 16 bits may be a hair off zero).
     const d = this.vector(state, "d");
@@ -577,6 +617,12 @@
   Player.prototype.bind = function () {
     this.slider.addEventListener("input", () => this.setTime(parseFloat(this.slider.value)));
     this.button.addEventListener("click", () => (this.playing ? this.pause() : this.play()));
+    if (this.followBox !== null) {
+      this.followBox.addEventListener("change", () => {
+        this.resetView();
+        this.draw();
+      });
+    }
     this.root.querySelector(".replay-reset").addEventListener("click", () => {
       this.resetView();
       this.draw();

@@ -163,3 +163,25 @@ fn tether_snapshots_are_thinned_to_the_node_budget() {
     assert_eq!(replayed.tether_stride, (7001 * 21usize).div_ceil(NODE_BUDGET));
     assert!(replayed.tether_frames * 21 <= NODE_BUDGET + 21);
 }
+
+/// The page says what its tension colour spans (the recorded rows' largest tension:
+/// `5 + sin t` over 0..2.99 s peaks at 6.0 N at t = pi/2) and, given it, the run's peak over
+/// every step, so a reader comparing it with `summary.json`'s `max_tension` sees why the two
+/// differ; without a tension the note is left out.
+#[test]
+fn the_page_names_the_tension_scale_and_the_runs_peak() {
+    let recorded = replay("r", &scene(), &csv(300, &[]), None).unwrap_or_else(|e| panic!("{e}"));
+    assert!((recorded.tension_scale - 6.0).abs() < 1e-4, "{}", recorded.tension_scale);
+    let section = super::page::replay_section(&recorded.clone().with_run_peak_tension(7.5));
+    assert!(
+        section.contains(
+            "Tension colour: 0 to 6.0 N, the largest tension in <code>trajectory.csv</code>'s 300 rows; the run's peak over every step (<code>summary.json</code>'s <code>max_tension</code>): 7.5 N."
+        ),
+        "{section}"
+    );
+    let without_peak = super::page::replay_section(&recorded);
+    assert!(without_peak.contains("300 rows.") && !without_peak.contains("peak"));
+    let free = csv(10, &[]).replace(",5.", ",0.").replace("tension", "tension_unused");
+    let untethered = replay("f", &scene(), &free, None).unwrap_or_else(|e| panic!("{e}"));
+    assert!(!super::page::replay_section(&untethered).contains("Tension colour"));
+}
