@@ -66,7 +66,7 @@ pub(crate) fn replay_section(replay: &Replay) -> String {
 /// What the tension colour scale spans, and the run's peak when known: the scale sees only
 /// the recorded rows and snapshots, `summary.json` every step, so the two may differ.
 fn tension_note(replay: &Replay) -> String {
-    if !(replay.tension_scale > 0.0) {
+    if replay.tension_scale.is_nan() || replay.tension_scale <= 0.0 {
         return String::new();
     }
     let peak = replay.run_peak_tension.filter(|p| p.is_finite()).map_or_else(String::new, |p| {

@@ -187,13 +187,13 @@ fn colour_distance(a: &str, b: &str) -> f64 {
     (0..3).map(|k| (channel(a, k) - channel(b, k)).powi(2)).sum::<f64>().sqrt()
 }
 
+/// How a series looks: its name, marker shape, dash and colour.
+type Look = (String, Option<tmav_plot::Marker>, Option<(u32, u32)>, String);
+
 /// Two series are told apart by their marker shape, their dash, or a colour at least 100
 /// apart in RGB (the six base colours' closest pair, orange and vermilion, is 67 apart and
 /// differs in shape; a colour and its darkened copy, 56 to 69 apart, must differ otherwise).
-fn assert_distinguishable(
-    context: &str,
-    series: &[(String, Option<tmav_plot::Marker>, Option<(u32, u32)>, String)],
-) {
+fn assert_distinguishable(context: &str, series: &[Look]) {
     for (i, a) in series.iter().enumerate() {
         for b in &series[i + 1..] {
             let same_look = a.1 == b.1 && a.2 == b.2;
