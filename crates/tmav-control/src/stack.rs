@@ -192,6 +192,14 @@ pub struct ProgramCommandError {
     pub reason: String,
 }
 
+impl std::fmt::Display for ProgramCommandError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "program's command: {}: {}", self.part, self.reason)
+    }
+}
+
+impl std::error::Error for ProgramCommandError {}
+
 /// The allocator for the rotors' health as last observed.
 #[derive(Clone, Debug, PartialEq)]
 struct ActiveAllocation {

@@ -3,9 +3,10 @@
 //! unsaturated, the attitude loop on the rigid-body plant, the tension law and the errors;
 //! the tether-aware force-vector and feedforward winch laws against closed forms and their
 //! bounds for any input; control allocation against an LP oracle, the pseudo-inverse and
-//! Dykstra's projection, with failed rotors.
+//! Dykstra's projection, with failed rotors; the auto traits and error types the API promises.
 
 mod allocation;
+mod api;
 mod attitude;
 mod errors;
 mod force_vector;
