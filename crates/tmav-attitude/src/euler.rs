@@ -20,7 +20,7 @@ impl EulerZyx {
     /// rebuilds the attitude.
     ///
     /// ```
-    /// use glam::DQuat;
+    /// use tmav_attitude::glam::DQuat;
     /// use tmav_attitude::EulerZyx;
     /// let e = EulerZyx::from_quat(DQuat::from_rotation_z(0.3) * DQuat::from_rotation_y(0.2));
     /// assert!((e.yaw - 0.3).abs() < 1e-12 && (e.pitch - 0.2).abs() < 1e-12 && e.roll.abs() < 1e-12);

@@ -10,7 +10,7 @@ use glam::{DQuat, DVec3};
 /// (`q . q_dot = 0`), so integrating it keeps the norm to within the integrator's error.
 ///
 /// ```
-/// use glam::{DQuat, DVec3};
+/// use tmav_attitude::glam::{DQuat, DVec3};
 /// let q_dot = tmav_attitude::quat_derivative(DQuat::IDENTITY, DVec3::new(0.0, 0.0, 2.0));
 /// assert!((q_dot.z - 1.0).abs() < 1e-15 && q_dot.w.abs() < 1e-15);
 /// ```
@@ -34,7 +34,7 @@ pub fn integrate_rate(q: DQuat, omega_body: DVec3, dt: f64) -> DQuat {
 /// torque along `-error`.
 ///
 /// ```
-/// use glam::{DQuat, DVec3};
+/// use tmav_attitude::glam::{DQuat, DVec3};
 /// let actual = DQuat::from_rotation_x(0.2);
 /// let e = tmav_attitude::attitude_error(actual, DQuat::IDENTITY);
 /// assert!((e - DVec3::new(0.2, 0.0, 0.0)).length() < 1e-12);

@@ -22,10 +22,10 @@ pub fn tilt(q: DQuat) -> f64 {
 /// straight down (the axis is then undefined; a rotation about X by pi is returned).
 ///
 /// ```
-/// use glam::DVec3;
+/// use tmav_attitude::glam::DVec3;
 /// use tmav_attitude::attitude_from_normal;
 /// let q = attitude_from_normal(DVec3::X);
-/// assert!((q * glam::DVec3::Z - DVec3::X).length() < 1e-12);
+/// assert!((q * DVec3::Z - DVec3::X).length() < 1e-12);
 /// ```
 #[must_use]
 pub fn attitude_from_normal(n: DVec3) -> DQuat {

@@ -108,7 +108,7 @@ pub struct ForceAllocation {
 /// `f n = desired` whenever `desired` lies inside those bounds.
 ///
 /// ```
-/// use glam::DVec3;
+/// use tmav_control::glam::DVec3;
 /// use tmav_control::{PositionLimits, allocate_force};
 /// let limits = PositionLimits { thrust_min: 2.0, thrust_max: 40.0, tilt_max: 30f64.to_radians() };
 /// let inside = DVec3::new(3.0, -4.0, 20.0);

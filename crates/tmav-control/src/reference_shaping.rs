@@ -25,7 +25,7 @@
 //! brakes and turns within the acceleration limit.
 //!
 //! ```
-//! use glam::DVec3;
+//! use tmav_control::glam::DVec3;
 //! use tmav_control::{ReferenceLimits, ReferenceShaper, ShapedReference};
 //!
 //! let shaper = ReferenceShaper::new(ReferenceLimits { max_speed: 2.0, max_acceleration: 1.0 })?;

@@ -6,7 +6,7 @@ use glam::DVec2;
 /// when `|v|` overflows, because the direction is taken from a rescaled copy.
 ///
 /// ```
-/// use glam::DVec2;
+/// use tmav_control::glam::DVec2;
 /// let v = tmav_control::clamp_norm(DVec2::new(3.0, 4.0), 0.5);
 /// assert!((v - DVec2::new(0.3, 0.4)).length() < 1e-12);
 /// ```

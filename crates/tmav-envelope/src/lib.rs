@@ -21,12 +21,12 @@
 //! The model, its checks and a table for the paper's vehicle are in `docs/power.md`.
 //!
 //! ```
-//! use glam::DVec2;
+//! use tmav_envelope::glam::DVec2;
+//! use tmav_envelope::tmav_tether::TetherMaterial;
+//! use tmav_envelope::tmav_wind::ShearProfile;
 //! use tmav_envelope::{
 //!     CableSettings, Envelope, EnvelopeConfig, Grid, Limit, TetherLimits, VehicleLimits, WindShape,
 //! };
-//! use tmav_tether::TetherMaterial;
-//! use tmav_wind::ShearProfile;
 //!
 //! let envelope = Envelope::new(EnvelopeConfig {
 //!     gravity: 9.796,
@@ -70,6 +70,15 @@
 //! assert!(!points[2].feasible && points[2].binding == Limit::Thrust);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+
+/// The crates whose types this one's configuration holds (glam's `DVec2`/`DVec3`,
+/// [`tmav_tether::TetherMaterial`], [`tmav_wind::ShearProfile`], `tmav_power`'s demand and
+/// electrics models), re-exported so callers need no dependency of their own on them (and
+/// cannot pick a different version).
+pub use glam;
+pub use tmav_power;
+pub use tmav_tether;
+pub use tmav_wind;
 
 mod cable;
 mod config;

@@ -26,7 +26,7 @@ impl RotorWrench {
     /// inertial frame and added to `external_force_world`.
     ///
     /// ```
-    /// use glam::{DQuat, DVec3};
+    /// use tmav_multirotor::glam::{DQuat, DVec3};
     /// use tmav_multirotor::RotorWrench;
     /// let rotors = RotorWrench { force_body: DVec3::new(0.5, 0.0, 20.0), torque_body: DVec3::X };
     /// let wrench = rotors.to_wrench(DQuat::IDENTITY, DVec3::Z, DVec3::new(0.0, 0.0, -3.0));
@@ -74,7 +74,7 @@ impl std::ops::Add for RotorWrench {
 /// three torques independently), with the reason.
 ///
 /// ```
-/// use glam::DVec3;
+/// use tmav_multirotor::glam::DVec3;
 /// use tmav_multirotor::*;
 /// let properties = RotorProperties {
 ///     thrust_coefficient: 5.57e-6, torque_coefficient: 1.36e-7, speed_min: 212.0, speed_max: 948.0,

@@ -39,6 +39,11 @@
 //! # Ok::<(), tmav_power::PowerError>(())
 //! ```
 
+/// The vector type of this crate's API (`DVec3` in [`DiscInflow::from_air_velocity`]),
+/// re-exported so callers need no glam dependency of their own (and cannot pick a different
+/// version).
+pub use glam;
+
 mod battery;
 mod bounds;
 mod conductors;

@@ -34,7 +34,7 @@ impl DiscInflow {
     /// the unit thrust axis, both in the same frame.
     ///
     /// ```
-    /// use glam::DVec3;
+    /// use tmav_power::glam::DVec3;
     /// use tmav_power::DiscInflow;
     /// // Climbing at 2 m/s in still air: the air comes down through the disc at 2 m/s.
     /// let inflow = DiscInflow::from_air_velocity(DVec3::new(0.0, 0.0, -2.0), DVec3::Z);

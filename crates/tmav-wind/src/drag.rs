@@ -8,7 +8,7 @@ use glam::DVec3;
 /// force points along the relative air velocity: wind pushes, and motion through still air brakes.
 ///
 /// ```
-/// use glam::DVec3;
+/// use tmav_wind::glam::DVec3;
 /// let force = tmav_wind::quadratic_drag(1.225, 0.1, DVec3::new(10.0, 0.0, 0.0));
 /// assert!((force.x - 0.5 * 1.225 * 0.1 * 100.0).abs() < 1e-12);
 /// ```

@@ -90,7 +90,7 @@ pub struct Allocation {
 /// Rotor thrusts for requested thrust and torque (see the module docs for the scheme).
 ///
 /// ```
-/// use glam::DVec3;
+/// use tmav_control::glam::DVec3;
 /// use tmav_control::{ControlAllocator, RotorThrustLimits, ThrustTorque, AllocationLimit};
 ///
 /// // A quad-+ with 0.2-m arms and kQ/kT = 0.02 m: columns [f, tau_x, tau_y, tau_z].
