@@ -16,6 +16,26 @@
 //!   all in one call.
 //! - [`write_trajectory_csv`] and [`write_tether_csv`] turn the records into text for any
 //!   `impl Write`; writing files is left to the caller.
+//!
+//! Threads: configurations and results are `Send + Sync`; a [`Plant`] and a [`Simulation`]
+//! (with a `Send` program) are `Send` but not `Sync`, since they keep per-step caches in
+//! `Cell`s: give each thread its own, as `tmav-sweep` does. A configuration is most easily
+//! built from a scenario file (`tmav-scenario`, whose crate docs step a `Simulation` under a
+//! controller of your own).
+
+/// The crates whose types a configuration, an observation and a command hold (glam's vectors,
+/// the models, the controller interface), re-exported so a user building a [`PlantConfig`] or
+/// writing a [`Controller`](tmav_control::Controller) needs no dependency of their own on them
+/// (and cannot pick different versions).
+pub use glam;
+pub use tmav_attitude;
+pub use tmav_base;
+pub use tmav_control;
+pub use tmav_integrate;
+pub use tmav_multirotor;
+pub use tmav_power;
+pub use tmav_tether;
+pub use tmav_wind;
 
 mod air;
 mod base_clock;

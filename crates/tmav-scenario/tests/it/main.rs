@@ -1,6 +1,8 @@
 //! Integration tests of tmav-scenario: closed-loop runs against analytic references, every
-//! fixture, determinism, refusal of bad input, divergence, and the recorded outputs.
+//! fixture, determinism, refusal of bad input, divergence, the recorded outputs, and the auto
+//! traits and error types the API promises.
 
+mod api;
 mod bad_input;
 mod controller_interface;
 mod determinism;
