@@ -20,7 +20,9 @@ use super::{LumpedError, LumpedParams};
 pub struct StaticSettings {
     /// Largest out-of-balance force on any free node accepted as equilibrium, N (positive).
     pub force_tolerance: f64,
-    /// Most iterations (at least 1).
+    /// Most iterations (at least 1). From [`LumpedState::straight`] a few hundred are typical
+    /// (155 to 1e-9 N for 20 segments of a 12-m tether from a top point 8 m out and 6 m up);
+    /// the crate's tests allow 2000 to 20 000, and too few is an error, never a wrong shape.
     pub max_iterations: usize,
 }
 

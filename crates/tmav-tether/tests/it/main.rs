@@ -1,7 +1,9 @@
 //! Integration tests of tmav-tether: the viscoelastic element against its closed-form
 //! responses and transfer function, the paper's Table 1, the span geometry against finite
-//! differences, and the winch; and the lumped-mass tether (`lumped`).
+//! differences, and the winch; the lumped-mass tether (`lumped`); the auto traits and errors
+//! the API promises.
 
+mod api;
 mod coefficients;
 mod frequency;
 mod geometry;
