@@ -1,7 +1,8 @@
 //! A run's records as Python sees them: one float64 NumPy array per `trajectory.csv` column
 //! (the same names and the same numbers: CSV writes each in its shortest round-trip form), the
 //! `summary.json` dict, and a lumped tether's nodes in `tether.csv`'s columns. The columns are
-//! the rows of one `(columns, samples)` array (one allocation, filled in one pass), and are
+//! the rows of one `(columns, samples)` array (one allocation, filled a tile of samples at a
+//! time), and are
 //! gathered without the GIL ([`RunParts::of`]); [`RunParts::into_python`] hands them to the
 //! pure-Python `tmav.RunResult`.
 
@@ -40,11 +41,7 @@ impl RunParts {
         let mut names: Vec<String> = TRAJECTORY_COLUMNS.iter().map(|n| (*n).to_owned()).collect();
         names.extend_from_slice(extra);
         let mut block = vec![0.0; names.len() * rows];
-        for (row, sample) in output.samples.iter().enumerate() {
-            for (column, value) in sample.row().into_iter().enumerate() {
-                block[column * rows + row] = value;
-            }
-        }
+        fill_trajectory_columns(&mut block[..TRAJECTORY_COLUMNS.len() * rows], &output.samples);
         for (k, name) in extra.iter().enumerate() {
             let start = (TRAJECTORY_COLUMNS.len() + k) * rows;
             let values = output.extra_columns.column(name).into_iter().flatten();
@@ -93,6 +90,33 @@ impl RunParts {
         };
         let class = RUN_RESULT.import(py, "tmav._result", "RunResult")?;
         Ok(class.call1((columns, summary, tether))?.unbind())
+    }
+}
+
+/// The samples' [`TRAJECTORY_COLUMNS`] transposed into `block` (the columns one after the
+/// other, `samples.len()` values each) a tile at a time: each tile's rows are built once, then
+/// each column's run of the tile is written in order. Written value by value at
+/// `column * rows + row`, the bounds checks cost as much as the values (1.8 M instructions a
+/// 7,001-sample run against 1.0 M). One vector per column, never zeroed, was tried: it saves
+/// the zeroing but its 32 NumPy owners made `tmav.run` slower.
+fn fill_trajectory_columns(block: &mut [f64], samples: &[tmav_scenario::Sample]) {
+    const TILE: usize = 64;
+    let rows = samples.len();
+    if rows == 0 {
+        return;
+    }
+    let mut tile = [[0.0; TRAJECTORY_COLUMNS.len()]; TILE];
+    for (index, chunk) in samples.chunks(TILE).enumerate() {
+        let start = index * TILE;
+        for (row, sample) in tile.iter_mut().zip(chunk) {
+            *row = sample.row();
+        }
+        for (column, destination) in block.chunks_exact_mut(rows).enumerate() {
+            let run = &mut destination[start..start + chunk.len()];
+            for (slot, row) in run.iter_mut().zip(&tile) {
+                *slot = row[column];
+            }
+        }
     }
 }
 
