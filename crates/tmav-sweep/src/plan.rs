@@ -482,27 +482,26 @@ fn evenly_spaced(start: f64, end: f64, count: usize, i: usize) -> f64 {
     if i + 1 == count { end } else { start + (end - start) * (i as f64 / (count - 1) as f64) }
 }
 
-/// The metric names of a run's summary: taken from a one-step run of the base scenario, so
-/// they follow the `Summary` type without a second list to keep in step.
+/// The metric names of a run's summary: taken from the base scenario's simulation stopped
+/// after one step, so they follow the `Summary` type without a second list to keep in step.
+/// The scenario keeps its duration: cutting it to one step would refuse every field that must
+/// lie within the run (a rotor failure's time, its detection delay).
 fn probe_metric_names(base: &Value) -> Result<Vec<String>, String> {
-    let mut short = base.clone();
-    let dt = short.pointer("/simulation/dt").cloned().ok_or("has no simulation.dt")?;
-    if let Some(duration) = short.pointer_mut("/simulation/duration") {
-        *duration = dt;
-    }
-    let spec: ScenarioSpec = serde_json::from_value(short).map_err(|e| e.to_string())?;
+    let spec: ScenarioSpec = serde_json::from_value(base.clone()).map_err(|e| e.to_string())?;
     let scenario = Scenario::from_spec(spec).map_err(|problems| {
         let rules: Vec<String> = problems.iter().map(ToString::to_string).collect();
-        format!("cut to one step to list its metrics, it is refused: {}", rules.join("; "))
+        format!("is refused: {}", rules.join("; "))
     })?;
     // A scenario that leaves a part to a program cannot run here: its metrics are those of
     // any summary, listed from one of no steps.
     let summary = if scenario.needs_program() {
         tmav_scenario::Summary::of_no_steps(scenario.name(), scenario.dt())
     } else {
-        tmav_scenario::run_with(&scenario, Recording::SummaryOnly)
-            .map_err(|e| format!("cut to one step to list its metrics, it fails: {e}"))?
-            .summary
+        let mut simulation = scenario
+            .simulation(Recording::SummaryOnly)
+            .map_err(|e| format!("cannot be simulated: {e}"))?;
+        simulation.step().map_err(|e| format!("fails in its first step: {e}"))?;
+        simulation.finish().summary
     };
     Ok(table::metric_fields(&summary)?.into_iter().map(|(name, _)| name).collect())
 }

@@ -252,3 +252,25 @@ fn a_number_written_as_an_integer_in_the_base_takes_fractions() {
         (0..2).map(|i| plan.scenario(i).map_or(f64::NAN, |s| s.spec.vehicle.mass)).collect();
     assert_eq!(masses, [2.0, 2.25]);
 }
+
+/// A base whose rotor fails at 20 s of a 40-s run: the metric names were once listed from the
+/// base cut to one step, which refused the failure's time as outside the run, so no sweep of a
+/// rotor-failure scenario could start. The base is now planned as written, with the rotor
+/// metrics among the columns.
+#[test]
+fn a_base_with_a_timed_rotor_failure_is_planned() {
+    let base: serde_json::Value = serde_json::from_str(include_str!(
+        "../../../../fixtures/hover-tethered-octocopter-rotor-fail.json"
+    ))
+    .unwrap_or_else(|e| panic!("fixture is JSON: {e}"));
+    let text = axis(json!({
+        "kind": "list",
+        "path": "vehicle.rotors.failures[0].fault.factor",
+        "values": [0.0, 0.5]
+    }));
+    let plan = crate::support::plan(&text, base);
+    assert_eq!(plan.run_count(), 2);
+    let names = plan.metric_names();
+    assert!(names.iter().any(|n| n == "min_rotor_thrust"), "{names:?}");
+    assert!(names.iter().any(|n| n == "rms_error_after_disturbance"), "{names:?}");
+}
