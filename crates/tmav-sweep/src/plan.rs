@@ -492,10 +492,15 @@ fn probe_metric_names(base: &Value) -> Result<Vec<String>, String> {
         let rules: Vec<String> = problems.iter().map(ToString::to_string).collect();
         format!("is refused: {}", rules.join("; "))
     })?;
-    // A scenario that leaves a part to a program cannot run here: its metrics are those of
-    // any summary, listed from one of no steps.
+    // A scenario that leaves a part to a program is not stepped here (there is no program to
+    // fly it): its simulation, built with a stand-in never called, and finished at once, has
+    // the same metrics (the rotor and power ones follow the plant, not the steps).
     let summary = if scenario.needs_program() {
-        tmav_scenario::Summary::of_no_steps(scenario.name(), scenario.dt())
+        scenario
+            .simulation_with(tmav_scenario::NoProgram, Recording::SummaryOnly)
+            .map_err(|e| format!("cannot be simulated: {e}"))?
+            .finish()
+            .summary
     } else {
         let mut simulation = scenario
             .simulation(Recording::SummaryOnly)

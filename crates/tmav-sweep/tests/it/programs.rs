@@ -80,3 +80,26 @@ fn without_a_factory_each_run_says_it_needs_a_program() {
     assert_eq!(report.diverged, 1);
     assert!(sink.text.contains("leaves position_control to a program"), "{}", sink.text);
 }
+
+/// An octocopter whose position is left to a program: its runs' summaries carry the rotor
+/// metrics, so the columns listed before anything runs must carry them too (they were once
+/// listed from a summary of no steps, which has none, and every run was refused).
+#[test]
+fn a_program_flying_an_octocopter_gets_the_rotor_columns() {
+    let mut base: serde_json::Value =
+        serde_json::from_str(include_str!("../../../../fixtures/paper-tethered-octocopter.json"))
+            .unwrap_or_else(|e| panic!("fixture is JSON: {e}"));
+    base["simulation"]["duration"] = json!(0.2);
+    base["position_control"] = json!({"kind": "external"});
+    let axes = json!([{"kind": "list", "path": "vehicle.mass", "values": [2.0, 2.1]}]);
+    let plan = plan(&sweep_text(axes, 1), base);
+    assert!(
+        plan.metric_names().iter().any(|n| n == "min_rotor_thrust"),
+        "{:?}",
+        plan.metric_names()
+    );
+    let mut sink = MemorySink::default();
+    let program: &ProgramFactory = &factory;
+    let report = execute_with(&plan, 0..2, 1, &mut sink, Some(program)).expect("the sweep runs");
+    assert_eq!((report.finished, report.diverged), (2, 0), "{}", sink.text);
+}
