@@ -226,9 +226,35 @@ pub fn resume_point(
                 ),
             ));
         }
+        check_kept_row(plan, &row).map_err(|rule| SweepError::new(at(), rule))?;
         next_index += 1;
         valid_bytes += end + 1;
         rest = &rest[end + 1..];
     }
     Ok(ResumePoint { valid_bytes, has_header: true, next_index })
+}
+
+/// A row `--resume` keeps must be one this sweep wrote: its repeat and axis values those of
+/// the run (to the byte), and every metric a number or empty. Checked before anything runs,
+/// so a damaged file is refused at once rather than by `summary.json` after the rest ran.
+fn check_kept_row(plan: &Plan, row: &Row<'_>) -> Result<(), String> {
+    let point = plan.point(row.index);
+    let repeat = point.repeat.to_string();
+    let expected = std::iter::once(("repeat", repeat))
+        .chain(plan.axis_paths().zip(point.values.iter().map(f64::to_string)));
+    for ((name, value), cell) in expected.zip(&row.cells[1..]) {
+        if *cell != value {
+            return Err(format!(
+                "{name} = {cell:?}, where this sweep's run {} has {value}: the row is not this sweep's",
+                row.index
+            ));
+        }
+    }
+    let metrics = plan.metric_names().iter().zip(&row.cells[3 + plan.axis_paths().count()..]);
+    for (name, cell) in metrics {
+        if !cell.is_empty() && cell.parse::<f64>().is_err() {
+            return Err(format!("{name} = {cell:?} is not a number"));
+        }
+    }
+    Ok(())
 }

@@ -81,3 +81,38 @@ fn a_file_of_another_sweep_is_refused() {
         resume_point(&plan, 0..8, &damaged).err().map(|e| e.to_string()).unwrap_or_default();
     assert!(error.contains("line 2: status \"fine\""), "{error}");
 }
+
+/// A complete row with a damaged number, or with another run's axis values, was once kept by
+/// `--resume`, which ran every run left and only then failed in `summary.json`. It is now
+/// refused before anything runs, naming the line and the column.
+#[test]
+fn a_kept_row_must_hold_this_sweeps_values_and_numbers() {
+    let plan = mixed_sweep();
+    let full = full_runs_csv(&plan, 2);
+    let header = runs_header(&plan).len();
+    let row_ends: Vec<usize> = full.match_indices('\n').map(|(i, _)| i + 1).collect();
+    // Row 1 (line 3): its first metric, rms_error, made text.
+    let line3 = &full[row_ends[1]..row_ends[2]];
+    let ok_at = line3.find(",ok,").map_or(0, |i| i + 4);
+    let damaged = format!("{}{}x{}", &full[..row_ends[1]], &line3[..ok_at], &line3[ok_at + 1..]);
+    let error =
+        resume_point(&plan, 0..8, &damaged).err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(error.starts_with("runs.csv line 3: rms_error = \"x"), "{error}");
+    // Run 0's row with run 1's repeat and draw (the uniform mass is the second axis column).
+    let mut lines: Vec<String> = full[header..].lines().map(str::to_owned).collect();
+    let mut cells: Vec<String> = lines[0].split(',').map(str::to_owned).collect();
+    let run1: Vec<&str> = lines[1].split(',').collect();
+    cells[3] = run1[3].to_owned();
+    lines[0] = cells.join(",");
+    let swapped = format!("{}{}\n", &full[..header], lines.join("\n"));
+    let error =
+        resume_point(&plan, 0..8, &swapped).err().map(|e| e.to_string()).unwrap_or_default();
+    assert!(
+        error.starts_with("runs.csv line 2: vehicle.mass = ")
+            && error.contains("the row is not this sweep's"),
+        "{error}"
+    );
+    // The untouched file is still accepted whole.
+    let point = resume_point(&plan, 0..8, &full).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(point.next_index, 8);
+}
