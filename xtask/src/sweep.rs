@@ -123,8 +123,9 @@ pub(crate) fn parse_args(rest: &[String]) -> Result<SweepArgs, String> {
     Ok(SweepArgs { spec, out, threads, resume, shard: shard.unwrap_or(Shard::WHOLE), slurm, plots })
 }
 
-/// Reads and validates a sweep file and its base scenario.
-pub(crate) fn load_plan(spec_path: &Path) -> Result<Plan, String> {
+/// Reads and validates a sweep file and its base scenario (every run's scenario on `threads`
+/// threads).
+pub(crate) fn load_plan(spec_path: &Path, threads: usize) -> Result<Plan, String> {
     let text = fs::read_to_string(spec_path)
         .map_err(|e| format!("{}: cannot read: {e}", spec_path.display()))?;
     let spec = parse_sweep(&text).map_err(|e| format!("{}: {e}", spec_path.display()))?;
@@ -135,7 +136,7 @@ pub(crate) fn load_plan(spec_path: &Path) -> Result<Plan, String> {
     let base = serde_json::from_str(&base_text).map_err(|e| {
         format!("{}: base_scenario: {} is not JSON: {e}", spec_path.display(), base_path.display())
     })?;
-    let plan = Plan::new(spec, base).map_err(|errors| {
+    let plan = Plan::on_threads(spec, base, threads).map_err(|errors| {
         let lines: Vec<String> = errors.iter().map(ToString::to_string).collect();
         format!("{}: refused, nothing was run:\n  {}", spec_path.display(), lines.join("\n  "))
     })?;
@@ -160,7 +161,8 @@ pub(crate) fn default_out(plan: &Plan) -> PathBuf {
 }
 
 pub(crate) fn run(args: SweepArgs) -> Result<(), String> {
-    let plan = load_plan(&args.spec)?;
+    let threads = thread_count(args.threads);
+    let plan = load_plan(&args.spec, threads)?;
     if let Some(slurm) = &args.slurm {
         return crate::slurm::submit(&plan, &args, slurm);
     }
@@ -176,7 +178,6 @@ pub(crate) fn run(args: SweepArgs) -> Result<(), String> {
             ))
         }
     });
-    let threads = thread_count(args.threads);
     let runs = args.shard.runs(plan.run_count());
     claim_folder(&plan, &out, args.resume)?;
     let shard_record = format!(

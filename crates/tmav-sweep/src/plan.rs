@@ -98,7 +98,8 @@ struct Record {
 impl Plan {
     /// Validates a sweep against the text of its base scenario. Every broken rule is
     /// returned, each with its path; every run's scenario is built and validated, so a sweep
-    /// that would fail part way is refused before anything runs.
+    /// that would fail part way is refused before anything runs (in parallel on the current
+    /// rayon pool; [`Plan::on_threads`] chooses the threads).
     pub fn new(spec: SweepSpec, base_scenario: Value) -> Result<Self, Vec<SweepError>> {
         let mut errors = Vec::new();
         let mut fail = |path: String, rule: String| errors.push(SweepError::new(path, rule));
@@ -313,6 +314,19 @@ impl Plan {
         Ok(plan)
     }
 
+    /// [`Plan::new`] with every run's scenario checked on a pool of `threads` threads (0: one
+    /// per core) rather than on the current rayon pool.
+    pub fn on_threads(
+        spec: SweepSpec,
+        base_scenario: Value,
+        threads: usize,
+    ) -> Result<Self, Vec<SweepError>> {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| {
+            vec![SweepError::new("", format!("cannot start the worker threads: {e}"))]
+        })?;
+        pool.install(|| Plan::new(spec, base_scenario))
+    }
+
     /// Rebuilds the plan from the text of an output folder's `sweep.json`
     /// ([`Plan::record_json`]).
     pub fn from_record_json(text: &str) -> Result<Self, Vec<SweepError>> {
@@ -434,16 +448,21 @@ impl Plan {
         })
     }
 
+    /// Builds every run's scenario, on the current rayon pool (a scenario takes some 30 us to
+    /// build, so 100 million take 50 min on one core), a block of indices at a time so that
+    /// memory stays flat; the first [`MAX_RUN_ERRORS`] refusals are kept in index order.
     fn check_every_run(&self) -> Result<(), Vec<SweepError>> {
+        use rayon::iter::{IntoParallelIterator, ParallelIterator};
+        const BLOCK: usize = 1 << 16;
         let mut errors = Vec::new();
         let mut refused = 0usize;
-        for index in 0..self.run_count {
-            if let Err(e) = self.scenario(index) {
-                refused += 1;
-                if errors.len() < MAX_RUN_ERRORS {
-                    errors.push(e);
-                }
-            }
+        for block_start in (0..self.run_count).step_by(BLOCK) {
+            let block = block_start..(block_start + BLOCK).min(self.run_count);
+            let block_errors: Vec<SweepError> =
+                block.into_par_iter().filter_map(|index| self.scenario(index).err()).collect();
+            refused += block_errors.len();
+            let room = MAX_RUN_ERRORS - errors.len();
+            errors.extend(block_errors.into_iter().take(room));
         }
         if refused > errors.len() {
             errors.push(SweepError::new(

@@ -274,3 +274,35 @@ fn a_base_with_a_timed_rotor_failure_is_planned() {
     assert!(names.iter().any(|n| n == "min_rotor_thrust"), "{names:?}");
     assert!(names.iter().any(|n| n == "rms_error_after_disturbance"), "{names:?}");
 }
+
+/// Every run's scenario is checked in parallel: the refusals reported are the same, the first
+/// ones in index order with the count of the rest, on one thread or two.
+#[test]
+fn refused_runs_are_reported_alike_at_any_thread_count() {
+    let text = sweep_text(
+        json!([{"kind": "normal", "path": "vehicle.mass", "mean": 0.2, "std_dev": 1.0}]),
+        300,
+    );
+    let on = |threads: usize| -> Vec<String> {
+        let spec = tmav_sweep::parse_sweep(&text).unwrap_or_else(|e| panic!("{e}"));
+        match tmav_sweep::Plan::on_threads(spec, short_tethered(), threads) {
+            Ok(_) => panic!("a mass of mean 0.2 kg and sd 1 kg is accepted"),
+            Err(errors) => errors.iter().map(ToString::to_string).collect(),
+        }
+    };
+    let one = on(1);
+    assert_eq!(one, on(2));
+    // 20 runs named, then the count of the others (about 42 % of the draws are not positive).
+    assert_eq!(one.len(), 21, "{one:#?}");
+    let indices: Vec<usize> = one[..20]
+        .iter()
+        .filter_map(|e| e.strip_prefix("run ")?.split(':').next()?.parse().ok())
+        .collect();
+    assert_eq!(indices.len(), 20);
+    assert!(indices.windows(2).all(|w| w[0] < w[1]), "{indices:?}");
+    assert!(
+        one[20].contains("more runs refused") && one[20].contains("of 300 in all"),
+        "{}",
+        one[20]
+    );
+}
