@@ -20,6 +20,7 @@ pub struct SweepSpec {
     pub base_scenario: String,
     /// Seed of the random axes. Each run's draws depend only on this seed, the run's index
     /// and the axis' position in `axes`.
+    #[serde(deserialize_with = "seed_number")]
     pub seed: u64,
     /// The axes. Grid axes (`list`, `range`) multiply the number of runs; random axes
     /// (`uniform`, `normal`) are drawn anew for every run and add no runs.
@@ -134,10 +135,44 @@ pub fn parse_sweep(text: &str) -> Result<SweepSpec, SweepError> {
     let deserializer = &mut serde_json::Deserializer::from_str(text);
     serde_path_to_error::deserialize(deserializer).map_err(|e| {
         let path = e.path().to_string();
-        let path = if path == "." { String::new() } else { path };
-        let rule = e.into_inner().to_string();
+        let mut rule = e.into_inner().to_string();
+        // serde_path_to_error says `.` for the document itself and `?` where the text stops
+        // being JSON before any field: neither names a field.
+        if path == "?" {
+            rule = format!("is not JSON: {rule}");
+        }
+        let path = if path == "." || path == "?" { String::new() } else { path };
         error_inside_axis(text, &path).unwrap_or_else(|| SweepError::new(path, rule))
     })
+}
+
+/// The seed, refused with its rule when it is not a `u64`: serde's own message for 2^64 (read
+/// as a float) says "invalid type: floating point", which hides that the number is too big.
+fn seed_number<'de, D: serde::Deserializer<'de>>(deserializer: D) -> Result<u64, D::Error> {
+    struct SeedVisitor;
+    impl serde::de::Visitor<'_> for SeedVisitor {
+        type Value = u64;
+        fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            write!(f, "a whole number in 0..={} (an unsigned 64-bit integer)", u64::MAX)
+        }
+        fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<u64, E> {
+            Ok(v)
+        }
+        fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<u64, E> {
+            u64::try_from(v).map_err(|_| E::custom(format!("must be {}, got {v}", Expected)))
+        }
+        fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<u64, E> {
+            Err(E::custom(format!("must be {}, got {v:e}", Expected)))
+        }
+    }
+    /// The rule, in the words of [`SeedVisitor::expecting`].
+    struct Expected;
+    impl std::fmt::Display for Expected {
+        fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+            serde::de::Visitor::expecting(&SeedVisitor, f)
+        }
+    }
+    deserializer.deserialize_u64(SeedVisitor)
 }
 
 /// serde reads a kind-tagged axis from a buffer of its entries, so an error inside one names

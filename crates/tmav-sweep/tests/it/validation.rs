@@ -306,3 +306,27 @@ fn refused_runs_are_reported_alike_at_any_thread_count() {
         one[20]
     );
 }
+
+/// A seed out of `u64` is refused with the rule: 2^64 once read "invalid type: floating point",
+/// as if a fraction had been written. A file that is not JSON says so, without the `?` path
+/// serde_path_to_error gives a document that stops before its first field.
+#[test]
+fn seeds_out_of_range_and_text_that_is_not_json_are_refused_with_the_rule() {
+    let with_seed = |seed: &str| {
+        sweep_text(json!([]), 1).replacen("\"seed\":42", &format!("\"seed\":{seed}"), 1)
+    };
+    let rule = "must be a whole number in 0..=18446744073709551615 (an unsigned 64-bit integer)";
+    for (seed, got) in [
+        ("18446744073709551616", "got 1.8446744073709552e19"),
+        ("-1", "got -1"),
+        ("1.5", "got 1.5e0"),
+    ] {
+        let errors = refusals(&with_seed(seed), short_tethered());
+        assert_refused(&errors, "seed", rule);
+        assert_refused(&errors, "seed", got);
+    }
+    let top = crate::support::plan(&with_seed("18446744073709551615"), short_tethered());
+    assert_eq!(top.spec().seed, u64::MAX);
+    let errors = refusals("{\"name\": \"x\", ", short_tethered());
+    assert_refused(&errors, "is not JSON: ", "EOF while parsing");
+}
