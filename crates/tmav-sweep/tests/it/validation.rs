@@ -330,3 +330,12 @@ fn seeds_out_of_range_and_text_that_is_not_json_are_refused_with_the_rule() {
     let errors = refusals("{\"name\": \"x\", ", short_tethered());
     assert_refused(&errors, "is not JSON: ", "EOF while parsing");
 }
+
+/// A refused run names its values: 1e308 was once written out in 309 digits.
+#[test]
+fn a_refused_runs_values_are_written_readably() {
+    let text = axis(json!({"kind": "list", "path": "simulation.duration", "values": [1e308]}));
+    assert_refused(&refusals(&text, short_tethered()), "run 0", "(simulation.duration = 1e308): ");
+    let text = axis(json!({"kind": "list", "path": "vehicle.mass", "values": [-1e-300]}));
+    assert_refused(&refusals(&text, short_tethered()), "run 0", "(vehicle.mass = -1e-300): ");
+}
