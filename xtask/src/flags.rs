@@ -154,7 +154,14 @@ Slurm: docs/cluster.md).",
         arguments: "SHARD_DIR...",
         about: "Join the shard folders of one sweep into DIR/{runs.csv,summary.json,sweep.json},
 byte-identical to the sweep run on one machine.",
-        flags: &[required("--out", "DIR", "the folder of the whole sweep")],
+        flags: &[
+            required("--out", "DIR", "the folder of the whole sweep"),
+            flag(
+                "--no-plots",
+                None,
+                "write no SVG (runs.csv and summary.json are the same either way)",
+            ),
+        ],
     },
     CommandHelp {
         name: "ci",

@@ -17,15 +17,19 @@ use crate::sweep::{
 pub(crate) struct MergeArgs {
     pub(crate) shards: Vec<PathBuf>,
     pub(crate) out: PathBuf,
+    /// Whether to draw the sweep's plots beside `runs.csv` (`--no-plots` leaves them out).
+    pub(crate) plots: bool,
 }
 
 pub(crate) fn parse_args(rest: &[String]) -> Result<MergeArgs, String> {
     let mut shards = Vec::new();
     let mut out = None;
+    let mut plots = true;
     let mut iter = rest.iter();
     while let Some(arg) = iter.next() {
         match arg.as_str() {
             "--out" => out = Some(PathBuf::from(iter.next().ok_or("merge: --out needs a folder")?)),
+            "--no-plots" => plots = false,
             flag if flag.starts_with("--") => return Err(format!("merge: unknown flag {flag}")),
             dir => shards.push(PathBuf::from(dir)),
         }
@@ -37,7 +41,7 @@ pub(crate) fn parse_args(rest: &[String]) -> Result<MergeArgs, String> {
         );
     }
     let out = out.ok_or("merge: needs --out DIR, the folder of the whole sweep")?;
-    Ok(MergeArgs { shards, out })
+    Ok(MergeArgs { shards, out, plots })
 }
 
 fn read(path: &Path) -> Result<String, String> {
@@ -143,7 +147,7 @@ pub(crate) fn run(args: MergeArgs) -> Result<(), String> {
     write_file_atomic(&summary_path, summary.as_bytes())
         .map_err(|e| cannot_write(&summary_path, &e))?;
     // After summary.json, as a sweep on one machine does.
-    let plots = crate::sweep_plots::write_plots(out)?;
+    let plots = if args.plots { crate::sweep_plots::write_plots(out)? } else { Vec::new() };
     println!(
         "merged {}, {}, into {}{} and {}",
         count(args.shards.len(), "shard"),

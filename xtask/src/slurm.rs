@@ -99,10 +99,12 @@ exec {exe} sweep {spec} \\
 set -euo pipefail
 exec {exe} merge \\
     {} \\
-    --out {}
+    --out {}{}
 ",
         shard_list.join(" \\\n    "),
-        quote(out_text)
+        quote(out_text),
+        // `sweep --slurm --no-plots`: the merge is where a Slurm sweep's plots are drawn.
+        if args.plots { "" } else { " --no-plots" }
     );
     let array_path = slurm_dir.join("array.sh");
     let merge_path = slurm_dir.join("merge.sh");

@@ -71,7 +71,8 @@ fn merge_needs_shards_and_an_output_folder() {
         parsed,
         Ok(crate::merge::MergeArgs {
             shards: vec![PathBuf::from("a"), PathBuf::from("b")],
-            out: PathBuf::from("c")
+            out: PathBuf::from("c"),
+            plots: true
         })
     );
     assert!(

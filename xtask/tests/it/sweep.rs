@@ -155,6 +155,21 @@ fn shards_merge_into_the_single_machine_sweep() {
     args.extend(["--out", s(&merged)]);
     run_ok(&args);
     assert_same_sweep(&whole, &merged);
+    // `merge --no-plots`, as `sweep --no-plots`: the same numbers, no SVG (it was an unknown flag).
+    let unplotted = scratch.path().join("unplotted");
+    let mut args = vec!["merge", "--no-plots"];
+    args.extend(shards.iter().map(|d| s(d)));
+    args.extend(["--out", s(&unplotted)]);
+    run_ok(&args);
+    assert_same_sweep(&whole, &unplotted);
+    let svgs = fs::read_dir(&unplotted)
+        .map(|dir| {
+            dir.filter_map(Result::ok)
+                .filter(|e| e.path().extension().is_some_and(|x| x == "svg"))
+                .count()
+        })
+        .unwrap_or(usize::MAX);
+    assert_eq!(svgs, 0);
     // A missing shard is named, and nothing is written.
     let partial = scratch.path().join("partial");
     let error = run_refused(&["merge", s(&shards[0]), s(&shards[2]), "--out", s(&partial)]);
@@ -192,6 +207,21 @@ fn slurm_scripts_are_written_and_parse_without_submitting() {
     assert!(array.contains("--shard \"$shard/4\""), "{array}");
     let merge = text(&out.join("slurm/merge.sh"));
     assert_eq!(merge.matches("/shards/shard-").count(), 4, "{merge}");
+    assert!(!merge.contains("--no-plots"), "{merge}");
+    // `--no-plots` reaches the merge job, where a Slurm sweep's plots are drawn.
+    let unplotted = scratch.path().join("unplotted");
+    run_ok(&[
+        "sweep",
+        s(&spec),
+        "--out",
+        s(&unplotted),
+        "--slurm",
+        "4",
+        "--no-plots",
+        "--no-submit",
+    ]);
+    let merge_unplotted = text(&unplotted.join("slurm/merge.sh"));
+    assert!(merge_unplotted.contains(" --no-plots\n"), "{merge_unplotted}");
     for script in ["array.sh", "merge.sh"] {
         let status = Command::new("bash")
             .arg("-n")
