@@ -98,7 +98,8 @@ struct Record {
 impl Plan {
     /// Validates a sweep against the text of its base scenario. Every broken rule is
     /// returned, each with its path; every run's scenario is built and validated, so a sweep
-    /// that would fail part way is refused before anything runs.
+    /// that would fail part way is refused before anything runs (in parallel on the current
+    /// rayon pool; [`Plan::on_threads`] chooses the threads).
     pub fn new(spec: SweepSpec, base_scenario: Value) -> Result<Self, Vec<SweepError>> {
         let mut errors = Vec::new();
         let mut fail = |path: String, rule: String| errors.push(SweepError::new(path, rule));
@@ -313,6 +314,19 @@ impl Plan {
         Ok(plan)
     }
 
+    /// [`Plan::new`] with every run's scenario checked on a pool of `threads` threads (0: one
+    /// per core) rather than on the current rayon pool.
+    pub fn on_threads(
+        spec: SweepSpec,
+        base_scenario: Value,
+        threads: usize,
+    ) -> Result<Self, Vec<SweepError>> {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| {
+            vec![SweepError::new("", format!("cannot start the worker threads: {e}"))]
+        })?;
+        pool.install(|| Plan::new(spec, base_scenario))
+    }
+
     /// Rebuilds the plan from the text of an output folder's `sweep.json`
     /// ([`Plan::record_json`]).
     pub fn from_record_json(text: &str) -> Result<Self, Vec<SweepError>> {
@@ -415,7 +429,7 @@ impl Plan {
                 .axes
                 .iter()
                 .zip(&point.values)
-                .map(|(a, v)| format!("{} = {v}", a.path))
+                .map(|(a, &v)| format!("{} = {}", a.path, readable_number(v)))
                 .collect();
             SweepError::new(
                 format!("run {}", point.index),
@@ -434,16 +448,21 @@ impl Plan {
         })
     }
 
+    /// Builds every run's scenario, on the current rayon pool (a scenario takes some 30 us to
+    /// build, so 100 million take 50 min on one core), a block of indices at a time so that
+    /// memory stays flat; the first [`MAX_RUN_ERRORS`] refusals are kept in index order.
     fn check_every_run(&self) -> Result<(), Vec<SweepError>> {
+        use rayon::iter::{IntoParallelIterator, ParallelIterator};
+        const BLOCK: usize = 1 << 16;
         let mut errors = Vec::new();
         let mut refused = 0usize;
-        for index in 0..self.run_count {
-            if let Err(e) = self.scenario(index) {
-                refused += 1;
-                if errors.len() < MAX_RUN_ERRORS {
-                    errors.push(e);
-                }
-            }
+        for block_start in (0..self.run_count).step_by(BLOCK) {
+            let block = block_start..(block_start + BLOCK).min(self.run_count);
+            let block_errors: Vec<SweepError> =
+                block.into_par_iter().filter_map(|index| self.scenario(index).err()).collect();
+            refused += block_errors.len();
+            let room = MAX_RUN_ERRORS - errors.len();
+            errors.extend(block_errors.into_iter().take(room));
         }
         if refused > errors.len() {
             errors.push(SweepError::new(
@@ -477,32 +496,47 @@ fn note_too_many(
     }
 }
 
+/// `v` as written in `runs.csv`, but in exponent form when that would be hundreds of digits
+/// long (1e308, 1e-300): messages stay one readable line.
+fn readable_number(v: f64) -> String {
+    let magnitude = v.abs();
+    if magnitude == 0.0 || (1e-6..1e16).contains(&magnitude) || !v.is_finite() {
+        v.to_string()
+    } else {
+        format!("{v:e}")
+    }
+}
+
 /// Value `i` of `count` (at least 2) evenly spaced from `start` to `end`, both ends exact.
 fn evenly_spaced(start: f64, end: f64, count: usize, i: usize) -> f64 {
     if i + 1 == count { end } else { start + (end - start) * (i as f64 / (count - 1) as f64) }
 }
 
-/// The metric names of a run's summary: taken from a one-step run of the base scenario, so
-/// they follow the `Summary` type without a second list to keep in step.
+/// The metric names of a run's summary: taken from the base scenario's simulation stopped
+/// after one step, so they follow the `Summary` type without a second list to keep in step.
+/// The scenario keeps its duration: cutting it to one step would refuse every field that must
+/// lie within the run (a rotor failure's time, its detection delay).
 fn probe_metric_names(base: &Value) -> Result<Vec<String>, String> {
-    let mut short = base.clone();
-    let dt = short.pointer("/simulation/dt").cloned().ok_or("has no simulation.dt")?;
-    if let Some(duration) = short.pointer_mut("/simulation/duration") {
-        *duration = dt;
-    }
-    let spec: ScenarioSpec = serde_json::from_value(short).map_err(|e| e.to_string())?;
+    let spec: ScenarioSpec = serde_json::from_value(base.clone()).map_err(|e| e.to_string())?;
     let scenario = Scenario::from_spec(spec).map_err(|problems| {
         let rules: Vec<String> = problems.iter().map(ToString::to_string).collect();
-        format!("cut to one step to list its metrics, it is refused: {}", rules.join("; "))
+        format!("is refused: {}", rules.join("; "))
     })?;
-    // A scenario that leaves a part to a program cannot run here: its metrics are those of
-    // any summary, listed from one of no steps.
+    // A scenario that leaves a part to a program is not stepped here (there is no program to
+    // fly it): its simulation, built with a stand-in never called, and finished at once, has
+    // the same metrics (the rotor and power ones follow the plant, not the steps).
     let summary = if scenario.needs_program() {
-        tmav_scenario::Summary::of_no_steps(scenario.name(), scenario.dt())
-    } else {
-        tmav_scenario::run_with(&scenario, Recording::SummaryOnly)
-            .map_err(|e| format!("cut to one step to list its metrics, it fails: {e}"))?
+        scenario
+            .simulation_with(tmav_scenario::NoProgram, Recording::SummaryOnly)
+            .map_err(|e| format!("cannot be simulated: {e}"))?
+            .finish()
             .summary
+    } else {
+        let mut simulation = scenario
+            .simulation(Recording::SummaryOnly)
+            .map_err(|e| format!("cannot be simulated: {e}"))?;
+        simulation.step().map_err(|e| format!("fails in its first step: {e}"))?;
+        simulation.finish().summary
     };
     Ok(table::metric_fields(&summary)?.into_iter().map(|(name, _)| name).collect())
 }

@@ -252,3 +252,90 @@ fn a_number_written_as_an_integer_in_the_base_takes_fractions() {
         (0..2).map(|i| plan.scenario(i).map_or(f64::NAN, |s| s.spec.vehicle.mass)).collect();
     assert_eq!(masses, [2.0, 2.25]);
 }
+
+/// A base whose rotor fails at 20 s of a 40-s run: the metric names were once listed from the
+/// base cut to one step, which refused the failure's time as outside the run, so no sweep of a
+/// rotor-failure scenario could start. The base is now planned as written, with the rotor
+/// metrics among the columns.
+#[test]
+fn a_base_with_a_timed_rotor_failure_is_planned() {
+    let base: serde_json::Value = serde_json::from_str(include_str!(
+        "../../../../fixtures/hover-tethered-octocopter-rotor-fail.json"
+    ))
+    .unwrap_or_else(|e| panic!("fixture is JSON: {e}"));
+    let text = axis(json!({
+        "kind": "list",
+        "path": "vehicle.rotors.failures[0].fault.factor",
+        "values": [0.0, 0.5]
+    }));
+    let plan = crate::support::plan(&text, base);
+    assert_eq!(plan.run_count(), 2);
+    let names = plan.metric_names();
+    assert!(names.iter().any(|n| n == "min_rotor_thrust"), "{names:?}");
+    assert!(names.iter().any(|n| n == "rms_error_after_disturbance"), "{names:?}");
+}
+
+/// Every run's scenario is checked in parallel: the refusals reported are the same, the first
+/// ones in index order with the count of the rest, on one thread or two.
+#[test]
+fn refused_runs_are_reported_alike_at_any_thread_count() {
+    let text = sweep_text(
+        json!([{"kind": "normal", "path": "vehicle.mass", "mean": 0.2, "std_dev": 1.0}]),
+        300,
+    );
+    let on = |threads: usize| -> Vec<String> {
+        let spec = tmav_sweep::parse_sweep(&text).unwrap_or_else(|e| panic!("{e}"));
+        match tmav_sweep::Plan::on_threads(spec, short_tethered(), threads) {
+            Ok(_) => panic!("a mass of mean 0.2 kg and sd 1 kg is accepted"),
+            Err(errors) => errors.iter().map(ToString::to_string).collect(),
+        }
+    };
+    let one = on(1);
+    assert_eq!(one, on(2));
+    // 20 runs named, then the count of the others (about 42 % of the draws are not positive).
+    assert_eq!(one.len(), 21, "{one:#?}");
+    let indices: Vec<usize> = one[..20]
+        .iter()
+        .filter_map(|e| e.strip_prefix("run ")?.split(':').next()?.parse().ok())
+        .collect();
+    assert_eq!(indices.len(), 20);
+    assert!(indices.windows(2).all(|w| w[0] < w[1]), "{indices:?}");
+    assert!(
+        one[20].contains("more runs refused") && one[20].contains("of 300 in all"),
+        "{}",
+        one[20]
+    );
+}
+
+/// A seed out of `u64` is refused with the rule: 2^64 once read "invalid type: floating point",
+/// as if a fraction had been written. A file that is not JSON says so, without the `?` path
+/// serde_path_to_error gives a document that stops before its first field.
+#[test]
+fn seeds_out_of_range_and_text_that_is_not_json_are_refused_with_the_rule() {
+    let with_seed = |seed: &str| {
+        sweep_text(json!([]), 1).replacen("\"seed\":42", &format!("\"seed\":{seed}"), 1)
+    };
+    let rule = "must be a whole number in 0..=18446744073709551615 (an unsigned 64-bit integer)";
+    for (seed, got) in [
+        ("18446744073709551616", "got 1.8446744073709552e19"),
+        ("-1", "got -1"),
+        ("1.5", "got 1.5e0"),
+    ] {
+        let errors = refusals(&with_seed(seed), short_tethered());
+        assert_refused(&errors, "seed", rule);
+        assert_refused(&errors, "seed", got);
+    }
+    let top = crate::support::plan(&with_seed("18446744073709551615"), short_tethered());
+    assert_eq!(top.spec().seed, u64::MAX);
+    let errors = refusals("{\"name\": \"x\", ", short_tethered());
+    assert_refused(&errors, "is not JSON: ", "EOF while parsing");
+}
+
+/// A refused run names its values: 1e308 was once written out in 309 digits.
+#[test]
+fn a_refused_runs_values_are_written_readably() {
+    let text = axis(json!({"kind": "list", "path": "simulation.duration", "values": [1e308]}));
+    assert_refused(&refusals(&text, short_tethered()), "run 0", "(simulation.duration = 1e308): ");
+    let text = axis(json!({"kind": "list", "path": "vehicle.mass", "values": [-1e-300]}));
+    assert_refused(&refusals(&text, short_tethered()), "run 0", "(vehicle.mass = -1e-300): ");
+}
