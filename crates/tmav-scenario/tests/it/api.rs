@@ -1,42 +1,38 @@
-//! What the crate promises a user at the type level: a scenario and a run's results can be
-//! sent to and shared between threads (a sweep runs many at once), cloned and printed; a
-//! plant and a simulation can be sent to a thread (they are not `Sync`: each keeps per-step
-//! caches, so each thread owns its own); every error is a `std::error::Error`, and all of a
-//! file's refusals together are one ([`ScenarioErrors`]), so `?` carries them. The controller
-//! interface is reachable through the crate. No tolerance is involved.
+//! What the crate promises a user at the type level: a scenario can be sent to and shared
+//! between threads (a sweep runs many at once), cloned and printed; every error is a
+//! `std::error::Error`, and all of a file's refusals together are one ([`ScenarioErrors`]), so
+//! `?` carries them; the simulation and the controller interface it re-exports are tmav-sim's
+//! and tmav-control's own (their traits are checked in tmav-sim's tests). No tolerance is
+//! involved.
 
 use tmav_scenario::tmav_control::{Command, Controller, Observation, Target};
 use tmav_scenario::{
-    NoProgram, Plant, ProgramMismatch, RunError, RunOutput, Scenario, ScenarioError,
-    ScenarioErrors, ScenarioSpec, Simulation, Summary, parse_spec,
+    NoProgram, ProgramMismatch, Recording, Scenario, ScenarioError, ScenarioErrors, ScenarioSpec,
+    Simulation, parse_spec,
 };
 
-fn send_sync_clone_debug<T: Send + Sync + Clone + std::fmt::Debug>() {}
-fn send<T: Send>() {}
-fn error<E: std::error::Error + Send + Sync + 'static>() {}
-
-/// A program of the user's, through the re-exported interface.
-struct Idle;
-impl Controller for Idle {
-    fn command(&mut self, _: &Observation, _: &Target) -> Command {
-        Command::NONE
-    }
-    fn reset(&mut self) {}
-}
-
+/// The scenario layer's own types; the results, plant and simulation it re-exports from
+/// tmav-sim are checked there (tmav-sim's `api.rs`), and are the same types.
 #[test]
 fn main_types_have_the_promised_auto_traits() {
+    fn send_sync_clone_debug<T: Send + Sync + Clone + std::fmt::Debug>() {}
+    fn error<E: std::error::Error + Send + Sync + 'static>() {}
     send_sync_clone_debug::<ScenarioSpec>();
     send_sync_clone_debug::<Scenario>();
-    send_sync_clone_debug::<RunOutput>();
-    send_sync_clone_debug::<Summary>();
-    send::<Plant>();
-    send::<Simulation<NoProgram>>();
-    send::<Simulation<Idle>>();
     error::<ScenarioError>();
     error::<ScenarioErrors>();
-    error::<RunError>();
-    error::<ProgramMismatch>();
+    // The re-exports are tmav-sim's own: a tmav-sim simulation is the one a scenario builds.
+    let _: fn(&Scenario) -> Result<Simulation<NoProgram>, ProgramMismatch> =
+        |s| s.simulation(Recording::SummaryOnly);
+    // A program of the user's, written against the interface the crate re-exports.
+    struct Idle;
+    impl Controller for Idle {
+        fn command(&mut self, _: &Observation, _: &Target) -> Command {
+            Command::NONE
+        }
+        fn reset(&mut self) {}
+    }
+    let _ = |s: &Scenario| s.simulation_with(Idle, Recording::SummaryOnly);
 }
 
 /// Two broken rules give two refusals, and `ScenarioErrors` prints one `path: rule` line for
