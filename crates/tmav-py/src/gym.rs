@@ -15,8 +15,8 @@ use crate::errors::scenario_error;
 use crate::hover::{
     HoverBatch, HoverEnv, HoverError, HoverTask, OBSERVATION_SIZE, Rows, Variation,
 };
-use crate::readable::Readable;
 use crate::scenario::PyScenario;
+use tmav_sim::Readable;
 
 fn hover_error(py: Python<'_>, error: HoverError) -> PyErr {
     scenario_error(py, &[(error.path, error.rule)])

@@ -27,7 +27,7 @@ use tmav_control::{
 use tmav_scenario::{Plant, Scenario, ScenarioSpec};
 use tmav_sim::Reference;
 
-use crate::readable::Readable;
+use tmav_sim::Readable;
 
 /// Entries of the observation vector.
 pub const OBSERVATION_SIZE: usize = 11;

@@ -14,7 +14,7 @@ use tmav_control::{
     Target, TetherObservation,
 };
 
-use crate::readable::Readable;
+use tmav_sim::Readable;
 
 type Vector = (f64, f64, f64);
 

@@ -9,7 +9,8 @@
 //!   through `tmav_control::Controller`; `interface`: the observation and command classes.
 //! - `arguments`: whole-number arguments, refused naming the argument and the rule.
 //! - `model`: the tether's coefficients and tension, `G(s)`, the tension loop, gain design.
-//! - `readable`: huge and tiny numbers in reprs and messages with an exponent (`1e300`).
+//! - Huge and tiny numbers in reprs and messages are written with an exponent (`1e300`) by
+//!   `tmav_sim::Readable`, as the simulation's own messages are.
 //! - [`hover`]: the Gymnasium task in plain Rust (one vehicle, and a batch on a thread pool);
 //!   `gym`: its Python classes, wrapped by `tmav/gym.py`.
 
@@ -20,7 +21,6 @@ mod errors;
 mod gym;
 mod interface;
 mod model;
-mod readable;
 mod result;
 mod run;
 mod scenario;

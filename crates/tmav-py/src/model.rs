@@ -10,7 +10,7 @@ use tmav_plot::TensionLoopResponse;
 use tmav_tether::{Complex64, TetherMaterial, ViscoelasticCoefficients};
 
 use crate::arguments::whole_number;
-use crate::readable::Readable;
+use tmav_sim::Readable;
 
 fn value_error(message: impl std::fmt::Display) -> PyErr {
     pyo3::exceptions::PyValueError::new_err(message.to_string())

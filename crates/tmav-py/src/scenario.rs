@@ -10,7 +10,7 @@ use tmav_scenario::Scenario;
 
 use crate::errors::scenario_error;
 use crate::model::PyTetherMaterial;
-use crate::readable::Readable;
+use tmav_sim::Readable;
 
 /// A validated scenario: every field of the file, checked. Build one with `from_file`,
 /// `from_json` or `from_dict`; bad input raises `tmav.ScenarioError` with the field path.

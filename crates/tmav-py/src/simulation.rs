@@ -18,9 +18,9 @@ use tmav_sim::NoProgram;
 use crate::arguments::whole_number;
 use crate::errors::{ControllerError, simulation_error, timed};
 use crate::interface::{PyObservation, PyTarget, command_of};
-use crate::readable::Readable;
 use crate::result::RunParts;
 use crate::scenario::PyScenario;
+use tmav_sim::Readable;
 
 /// A Python object in the loop.
 pub(crate) struct PythonController {

@@ -1,5 +1,7 @@
 //! Why a run stopped before its end.
 
+use crate::readable::Readable;
+
 /// A run stopped before its end: when, and which state or command.
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
@@ -70,22 +72,6 @@ impl std::fmt::Display for RunError {
 
 impl std::error::Error for RunError {}
 
-/// A value as a message shows it: as `Display` does within `[1e-4, 1e6)` in magnitude (and 0,
-/// and the non-finite), in scientific form beyond, where a diverging state (`1e300`) would
-/// otherwise print as hundreds of digits.
-struct Readable(f64);
-
-impl std::fmt::Display for Readable {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let magnitude = self.0.abs();
-        if !self.0.is_finite() || magnitude == 0.0 || (1e-4..1e6).contains(&magnitude) {
-            write!(f, "{}", self.0)
-        } else {
-            write!(f, "{:e}", self.0)
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::RunError;
@@ -111,9 +97,9 @@ mod tests {
         let command = RunError::Command {
             time: 1.0,
             name: "reel_in_speed",
-            value: Some(2.5e12),
+            value: Some(2.5e17),
             rule: "must be within the winch's range".to_owned(),
         };
-        assert!(command.to_string().starts_with("controller returned reel_in_speed = 2.5e12 at"));
+        assert!(command.to_string().starts_with("controller returned reel_in_speed = 2.5e17 at"));
     }
 }

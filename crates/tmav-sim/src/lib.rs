@@ -49,6 +49,7 @@ mod metrics;
 mod mission;
 mod plant;
 mod power;
+mod readable;
 mod record;
 mod rotors;
 mod simulation;
@@ -69,6 +70,7 @@ pub use metrics::{HOVER_WINDOW, Summary};
 pub use mission::{Feedforward, Reference, ReferenceError, ReferenceFrame};
 pub use plant::{MAX_POSITION, MAX_SPEED, Plant};
 pub use power::{BATTERY_COLUMNS, POWER_COLUMNS, PowerPlant, PowerRecord};
+pub use readable::Readable;
 pub use record::{ExtraColumns, Sample, TRAJECTORY_COLUMNS, write_trajectory_csv};
 pub use rotors::{RotorFailure, RotorPlant};
 pub use simulation::{

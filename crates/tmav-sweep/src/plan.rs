@@ -429,7 +429,7 @@ impl Plan {
                 .axes
                 .iter()
                 .zip(&point.values)
-                .map(|(a, &v)| format!("{} = {}", a.path, readable_number(v)))
+                .map(|(a, &v)| format!("{} = {}", a.path, tmav_sim::Readable(v)))
                 .collect();
             SweepError::new(
                 format!("run {}", point.index),
@@ -493,17 +493,6 @@ fn note_too_many(
                 "{len}: the product of the axes times the repeats is then more than {MAX_RUNS} runs, the most a sweep may hold"
             ),
         ));
-    }
-}
-
-/// `v` as written in `runs.csv`, but in exponent form when that would be hundreds of digits
-/// long (1e308, 1e-300): messages stay one readable line.
-fn readable_number(v: f64) -> String {
-    let magnitude = v.abs();
-    if magnitude == 0.0 || (1e-6..1e16).contains(&magnitude) || !v.is_finite() {
-        v.to_string()
-    } else {
-        format!("{v:e}")
     }
 }
 

@@ -271,8 +271,7 @@ pub(crate) fn validate(
         let lowest = base.lowest_height(offset);
         if lowest < ground {
             // Huge amplitudes would print as hundreds of digits.
-            let lowest =
-                if lowest.abs() < 1e6 { lowest.to_string() } else { format!("{lowest:e}") };
+            let lowest = tmav_sim::Readable(lowest);
             c.fail(
                 lowest_path,
                 format!(

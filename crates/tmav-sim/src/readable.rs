@@ -1,12 +1,13 @@
-//! Numbers in reprs and messages as people read them. Rust's `{}` writes 1e300 as a 1 and 300
+//! Numbers in messages (and the Python package's reprs) as people read them. Rust's `{}` writes 1e300 as a 1 and 300
 //! zeros (and 1e-300 with 300 zeros after the point); [`Readable`] writes a number that
 //! large or small in exponent form (`1e300`, `5.0e-301`), as Python's `repr` does from 1e16
 //! and below 1e-4, and every other number exactly as `{}` does, so messages stay as they were.
 
 use std::fmt;
 
-/// A float shown as [the module](self) says.
-pub(crate) struct Readable(pub(crate) f64);
+/// A float as a message shows it: in exponent form (`1e300`, `5.0e-301`) from 1e16 up and below
+/// 1e-4 in magnitude, as Python's `repr` does, and otherwise exactly as `{}` writes it.
+pub struct Readable(pub f64);
 
 impl fmt::Display for Readable {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
